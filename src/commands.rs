@@ -211,10 +211,7 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         StopAt::Impact
     };
     let rate = ctx.mission.output.sample_rate_hz;
-    let flight = ctx.fly(
-        &prepared,
-        &crate::search::flight_options(&ctx.mission, stop, Some(1.0 / rate)),
-    )?;
+    let flight = ctx.fly(&prepared, stop, Some(1.0 / rate))?;
     let name = match &prepared.sized {
         Some(s) => format!(
             "fly_l{:.3}_d{:.4}_{:.0}kg",
@@ -235,7 +232,7 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         &crate::outputs::record_for(&ctx, &prepared, &flight, &name, &[]),
     )
     .context("CSV of the samples")?;
-    let law = crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch)?;
+    let law = &ctx.problem.scenario.guidance;
     let summary = serde_json::json!({
         "srocket_version": env!("CARGO_PKG_VERSION"),
         "mission": ctx.mission.name,
@@ -294,11 +291,11 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
                     diameter_m: d,
                     payload_kg: 0.0,
                 },
-                &ctx.coefficients,
+                ctx.coefficients(),
             )
             .map_err(bad)?;
             let t = ctx.tables(l, d)?;
-            let predicted = |config| ctx.imported.is_none().then_some(config);
+            let predicted = |config| ctx.imported().is_none().then_some(config);
             if args.ogive {
                 let what = format!("ogive of l = {l} m, d = {d} m");
                 (t.ogive, what, predicted(sized.ogive))
@@ -308,7 +305,7 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
             }
         }
         VehicleSpec::Explicit(e) => {
-            let (table, config) = match &ctx.imported {
+            let (table, config) = match ctx.imported() {
                 Some(t) => (t.clone(), None),
                 None => (
                     std::sync::Arc::new(
@@ -361,17 +358,23 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
 /// has the requested length (READING.md item 5).
 pub fn calibrate(args: &CalibrateArgs) -> Result<()> {
     let mission = load_mission(&args.mission).context("calibration mission")?;
-    let VehicleSpec::Sized(coefficients) = mission.vehicle else {
+    if !matches!(mission.vehicle, VehicleSpec::Sized(_)) {
         return Err(bad(anyhow::anyhow!("calibration needs a sized vehicle")));
-    };
-    let isp = crate::search::calibrate_isp(
-        &mission,
-        coefficients,
+    }
+    let ctx = crate::search::SearchContext::new(mission)?;
+    let quiet = args.quiet;
+    let isp = design::calibrate_isp(
+        &ctx.problem,
         args.payload,
         args.target,
         args.length,
-        !args.quiet,
+        &mut |isp, t| {
+            if !quiet {
+                eprintln!("  Isp {isp:9.4} s -> Delta T_mg {t:9.3} s");
+            }
+        },
     )?;
+    let mission = &ctx.mission;
     println!(
         "Isp = {isp:.3} s puts the ({} kg, {} s) optimum at l = {} m on l/d = {} ({})",
         args.payload,

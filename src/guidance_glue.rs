@@ -8,7 +8,12 @@ use crate::mission::GuidanceSpec;
 
 /// The law of `spec` for `launch`.
 pub fn build(spec: &GuidanceSpec, launch: &Launch) -> Result<GuidanceLaw> {
-    let spec = match *spec {
+    Ok(GuidanceLaw::build(&self::spec(spec, launch)?, launch)?)
+}
+
+/// The guidance crate's spec of the mission's law.
+pub fn spec(spec: &GuidanceSpec, launch: &Launch) -> Result<guidance::GuidanceSpec> {
+    Ok(match *spec {
         GuidanceSpec::ConstantAttitude {
             roll_rad,
             pitch_rad,
@@ -29,6 +34,5 @@ pub fn build(spec: &GuidanceSpec, launch: &Launch) -> Result<GuidanceLaw> {
             cone_half_angle_rad: eta_rad,
             sun_body_angle_rad: iota_s_rad,
         }),
-    };
-    Ok(GuidanceLaw::build(&spec, launch)?)
+    })
 }

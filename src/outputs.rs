@@ -40,7 +40,7 @@ fn sizing_pairs(sized: Option<&sizing::SizedRocket>) -> Vec<(String, String)> {
 /// The sun's unit vector in ECEF at launch, for sun-pointing flights.
 fn sun_unit_ecef(ctx: &SearchContext) -> Option<nalgebra::Vector3<f64>> {
     use dynamics::Guidance as _;
-    let law = crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch).ok()?;
+    let law = &ctx.problem.scenario.guidance;
     let s = law.sun_direction_eci()?;
     let theta = ctx.mission.launch.epoch.gmst_rad();
     Some(dynamics::frames::dcm_ecef_from_eci(theta) * s)
@@ -49,10 +49,7 @@ fn sun_unit_ecef(ctx: &SearchContext) -> Option<nalgebra::Vector3<f64>> {
 /// Flies `prepared` with samples at the mission's rate, to impact.
 pub fn fly_sampled(ctx: &SearchContext, prepared: &Prepared) -> Result<Flight> {
     let rate = ctx.mission.output.sample_rate_hz;
-    ctx.fly(
-        prepared,
-        &search::flight_options(&ctx.mission, StopAt::Impact, Some(1.0 / rate)),
-    )
+    ctx.fly(prepared, StopAt::Impact, Some(1.0 / rate))
 }
 
 /// A flight's summary as JSON.
@@ -259,10 +256,7 @@ pub fn write_all(
                 };
                 let tables = ctx.tables(p.length_m, p.diameter_m)?;
                 let prepared = ctx.prepare_sized(&d, &tables)?;
-                let flight = ctx.fly(
-                    &prepared,
-                    &search::flight_options(&ctx.mission, StopAt::Impact, Some(1.0 / rate)),
-                )?;
+                let flight = ctx.fly(&prepared, StopAt::Impact, Some(1.0 / rate))?;
                 let name = format!(
                     "l{:.2}_d{:.2}_{:.0}kg",
                     p.length_m, p.diameter_m, p.payload_kg

@@ -8,7 +8,7 @@ use anyhow::{Context as _, Result};
 use serde::Serialize;
 
 use crate::mission::{LogSelection, Mission};
-use crate::search::{self, GridPoint, NoOptimum, Optimum, SearchContext};
+use crate::search::{self, GridPoint, NoOptimum, Optimum, Outcome, SearchContext};
 
 /// An output directory that appears complete or not at all: everything is written into a
 /// hidden sibling, which replaces the old directory as a whole on [`Staging::commit`]. Dropped
@@ -161,20 +161,21 @@ pub fn search(ctx: &SearchContext, quiet: bool) -> Result<(Vec<GridPoint>, RunRe
     prepare_nose_flow(ctx, quiet)?;
     let cells = (d.lengths_m.len() * d.diameters_m.len()) as u64;
     let bar = progress_bar(cells, quiet, "sweep");
-    let grid = search::sweep(ctx, &|_done| bar.inc(1));
+    let evaluator = ctx.evaluator();
+    let grid = design::sweep(&evaluator, &|_done| bar.inc(1));
     bar.finish_and_clear();
     let sweep_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let jobs = (d.payloads_kg.len() * d.microgravity_targets_s.len()) as u64;
     let bar = progress_bar(jobs, quiet, "refine");
-    let results = search::optimise_all(ctx, &grid)?;
+    let results = design::optimise_all(&evaluator, &grid)?;
     bar.finish_and_clear();
     let refinement_s = t1.elapsed().as_secs_f64();
     let (mut optima, mut unmet) = (Vec::new(), Vec::new());
     for r in results {
         match r {
-            Ok(o) => optima.push(o),
-            Err(n) => unmet.push(n),
+            Outcome::Optimum(o) => optima.push(o),
+            Outcome::Unreachable(n) => unmet.push(n),
         }
     }
     let grid_failures = grid
@@ -191,15 +192,13 @@ pub fn search(ctx: &SearchContext, quiet: bool) -> Result<(Vec<GridPoint>, RunRe
         mission: ctx.mission.name.clone(),
         mission_file: ctx.mission.path.display().to_string(),
         guidance: ctx.mission.guidance.name(),
-        specific_impulse_s: ctx.coefficients.specific_impulse_s,
+        specific_impulse_s: ctx.coefficients().specific_impulse_s,
         optima,
         unmet,
         grid_flights: grid.len(),
         grid_failures,
-        total_flights: ctx.flights.load(std::sync::atomic::Ordering::Relaxed),
-        sun: crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch)?
-            .sun_pointing_report()
-            .copied(),
+        total_flights: evaluator.flights(),
+        sun: ctx.problem.scenario.guidance.sun_pointing_report().copied(),
         timing: Timing {
             sweep_s,
             refinement_s,
@@ -213,8 +212,8 @@ pub fn search(ctx: &SearchContext, quiet: bool) -> Result<(Vec<GridPoint>, RunRe
 /// grid (the predictors would do it on first use; this shows the progress of that one-off
 /// work, about 2 s of CPU per node). Nothing to do for a pointed nose or an imported table.
 fn prepare_nose_flow(ctx: &SearchContext, quiet: bool) -> Result<()> {
-    let c = &ctx.coefficients;
-    if ctx.imported.is_some() || !c.nose_shape.has_blunt_tip() {
+    let c = ctx.coefficients();
+    if ctx.imported().is_some() || !c.nose_shape.has_blunt_tip() {
         return Ok(());
     }
     let d = &ctx.mission.design;

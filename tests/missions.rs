@@ -202,15 +202,12 @@ fn an_imported_table_replaces_the_prediction() {
         match srocket::search::SearchContext::new(mission) {
             Ok(ctx) => {
                 assert!(expect_ok, "{file} should have been rejected");
-                let table = ctx.imported.clone().expect("imported table");
+                let table = ctx.imported().cloned().expect("imported table");
                 assert!((table.reference_area_m2() - 0.0201).abs() < 1e-12);
                 let prepared = ctx.prepare_cli(None, None, None).unwrap();
-                let options = srocket::search::flight_options(
-                    &ctx.mission,
-                    dynamics::flight::StopAt::Impact,
-                    None,
-                );
-                let flight = ctx.fly(&prepared, &options).unwrap();
+                let flight = ctx
+                    .fly(&prepared, dynamics::flight::StopAt::Impact, None)
+                    .unwrap();
                 assert!(
                     flight.summary.apogee_altitude_m > 1000.0,
                     "{:?}",

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use dynamics::flight::{EventKind, StopAt};
 use srocket::mission::Mission;
-use srocket::search::{SearchContext, flight_options};
+use srocket::search::SearchContext;
 
 fn close(what: &str, actual: f64, expected: f64, tol: f64) {
     assert!(
@@ -22,12 +22,7 @@ fn regress_near_radial_7_29_by_0_3645_with_50_kg() {
     let prepared = ctx
         .prepare_cli(Some(7.29), Some(0.3645), Some(50.0))
         .unwrap();
-    let flight = ctx
-        .fly(
-            &prepared,
-            &flight_options(&ctx.mission, StopAt::Impact, None),
-        )
-        .unwrap();
+    let flight = ctx.fly(&prepared, StopAt::Impact, None).unwrap();
     let s = &flight.summary;
     // Pinned on 2026-12-13 (Isp 248.312 s, predicted aerodynamics with the Korn-Lock fin drag rise and the linear supersonic body lift, US76, rtol 1e-9).
     close("microgravity time (s)", s.microgravity_s, 600.00, 0.05);

@@ -1,0 +1,45 @@
+//! Calibration of the specific impulse on a published optimum (READING.md item 5: the paper
+//! never states its Isp).
+
+use crate::optimise::brent_root;
+use crate::{DesignError, DesignProblem, Evaluator};
+
+/// The bracket searched for the specific impulse, s.
+pub const ISP_BRACKET_S: (f64, f64) = (150.0, 600.0);
+
+/// Tolerance of the calibrated specific impulse, s.
+const ISP_TOLERANCE_S: f64 = 1e-3;
+
+/// The Isp at which Delta T_mg(l, l/s_max, m_U) equals `target_s` at `length_m`: with the
+/// slender bound active (as for all six of the paper's optima) that puts the optimum at
+/// `length_m`. Brent on the Isp over [`ISP_BRACKET_S`] to 1e-3 s; `observe` sees every
+/// (Isp, Delta T_mg) tried.
+pub fn calibrate_isp(
+    problem: &DesignProblem,
+    payload_kg: f64,
+    target_s: f64,
+    length_m: f64,
+    observe: &mut dyn FnMut(f64, f64),
+) -> Result<f64, DesignError> {
+    let diameter_m = length_m / problem.space.slenderness_max;
+    let mut f = |isp: f64| -> Result<f64, DesignError> {
+        let mut trial = problem.clone();
+        trial.coefficients.specific_impulse_s = isp;
+        let t = Evaluator::new(&trial).microgravity_s(length_m, diameter_m, payload_kg)?;
+        observe(isp, t);
+        Ok(t - target_s)
+    };
+    let (a, b) = ISP_BRACKET_S;
+    let (fa, fb) = (f(a)?, f(b)?);
+    if fa.signum() == fb.signum() {
+        return Err(DesignError::CalibrationBracket {
+            isp_min_s: a,
+            isp_max_s: b,
+            target_s,
+            length_m,
+            at_min_s: fa,
+            at_max_s: fb,
+        });
+    }
+    brent_root(f, (a, fa), (b, fb), ISP_TOLERANCE_S)
+}

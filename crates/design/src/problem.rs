@@ -1,0 +1,151 @@
+//! What a design study is made of: the flights' shared environment, the sizing coefficients,
+//! the design space and the aerodynamic source.
+
+use std::sync::Arc;
+
+use aero::{AeroTable, TableAxes};
+use atmosphere::Us76;
+use dynamics::Earth;
+use dynamics::flight::{Flight, FlightOptions, Launch, StopAt, Vehicle};
+use guidance::{GuidanceLaw, GuidanceSpec};
+
+use crate::DesignError;
+
+/// What every flight of a study shares. The guidance law is built once, here (the sun
+/// ephemeris of sun-pointing guidance included).
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The Earth.
+    pub earth: Earth,
+    /// The atmosphere.
+    pub atmosphere: Us76,
+    /// Launch conditions.
+    pub launch: Launch,
+    /// The guidance law.
+    pub guidance: GuidanceLaw,
+    /// The physics of the flight (formulation, tolerances, ceilings, descent attitude); its
+    /// stop condition and sampling are set per flight.
+    pub model: FlightOptions,
+}
+
+impl Scenario {
+    /// A scenario with the US Standard Atmosphere 1976; builds the guidance law of `spec`.
+    pub fn new(
+        earth: Earth,
+        launch: Launch,
+        spec: &GuidanceSpec,
+        model: FlightOptions,
+    ) -> Result<Self, DesignError> {
+        let guidance = GuidanceLaw::build(spec, &launch)?;
+        Ok(Self {
+            earth,
+            atmosphere: Us76::new(),
+            launch,
+            guidance,
+            model,
+        })
+    }
+
+    /// Flies `vehicle` until `stop_at`, sampled every `sample_interval_s` (None: events only).
+    pub fn fly(
+        &self,
+        vehicle: &Vehicle,
+        stop_at: StopAt,
+        sample_interval_s: Option<f64>,
+    ) -> Result<Flight, DesignError> {
+        let options = FlightOptions {
+            stop_at,
+            sample_interval_s,
+            ..self.model.clone()
+        };
+        Ok(dynamics::flight::fly(
+            &self.earth,
+            &self.atmosphere,
+            &self.launch,
+            vehicle,
+            &self.guidance,
+            &options,
+        )?)
+    }
+}
+
+/// The design space of the search (paper section 6, eq. 30).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignSpace {
+    /// m_U values, kg.
+    pub payloads_kg: Vec<f64>,
+    /// Delta T_mg targets, s.
+    pub microgravity_targets_s: Vec<f64>,
+    /// The l grid, m, increasing.
+    pub lengths_m: Vec<f64>,
+    /// The d grid, m, increasing.
+    pub diameters_m: Vec<f64>,
+    /// l/d lower bound (eq. 30).
+    pub slenderness_min: f64,
+    /// l/d upper bound (eq. 30).
+    pub slenderness_max: f64,
+    /// Precision of the refined optimum in l, m.
+    pub length_tolerance_m: f64,
+    /// Precision of the refined optimum in d, m.
+    pub diameter_tolerance_m: f64,
+    /// Structural limit on Q alpha_tot, Pa deg (section 6).
+    pub max_q_alpha_total_pa_deg: f64,
+}
+
+impl Default for DesignSpace {
+    /// No grid, no payloads and no targets; the paper's bounds 5 <= l/d <= 20, tolerances of
+    /// 5 mm in l and 0.5 mm in d, and the structural limit 150 000 Pa deg.
+    fn default() -> Self {
+        Self {
+            payloads_kg: Vec::new(),
+            microgravity_targets_s: Vec::new(),
+            lengths_m: Vec::new(),
+            diameters_m: Vec::new(),
+            slenderness_min: 5.0,
+            slenderness_max: 20.0,
+            length_tolerance_m: 0.005,
+            diameter_tolerance_m: 0.0005,
+            max_q_alpha_total_pa_deg: 150_000.0,
+        }
+    }
+}
+
+impl DesignSpace {
+    /// The (l, d) cells of the grid, l slowest.
+    pub fn cells(&self) -> Vec<(f64, f64)> {
+        self.lengths_m
+            .iter()
+            .flat_map(|&l| self.diameters_m.iter().map(move |&d| (l, d)))
+            .collect()
+    }
+
+    /// Every (payload, target) pair, payload slowest.
+    pub fn jobs(&self) -> Vec<(f64, f64)> {
+        self.payloads_kg
+            .iter()
+            .flat_map(|&m| self.microgravity_targets_s.iter().map(move |&t| (m, t)))
+            .collect()
+    }
+}
+
+/// Where the aerodynamic tables come from.
+#[derive(Debug, Clone)]
+pub enum AeroSource {
+    /// srocket's prediction for each configuration, on these axes.
+    Predicted(TableAxes),
+    /// One imported table for every configuration and both phases.
+    Imported(Arc<AeroTable>),
+}
+
+/// A design study: what the search needs, built once.
+#[derive(Debug, Clone)]
+pub struct DesignProblem {
+    /// What every flight shares.
+    pub scenario: Scenario,
+    /// The sizing laws' coefficients (paper section 2).
+    pub coefficients: sizing::Coefficients,
+    /// The grid, payloads, targets and bounds.
+    pub space: DesignSpace,
+    /// The aerodynamic tables.
+    pub aero: AeroSource,
+}

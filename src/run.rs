@@ -174,7 +174,7 @@ pub fn search(ctx: &SearchContext, quiet: bool) -> Result<(Vec<GridPoint>, RunRe
     let (mut optima, mut unmet) = (Vec::new(), Vec::new());
     for r in results {
         match r {
-            Outcome::Optimum(o) => optima.push(o),
+            Outcome::Optimum(o) => optima.push(*o),
             Outcome::Unreachable(n) => unmet.push(n),
         }
     }

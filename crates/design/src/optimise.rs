@@ -72,7 +72,7 @@ pub struct NoOptimum {
 #[derive(Debug, Clone)]
 pub enum Outcome {
     /// The minimum-volume configuration.
-    Optimum(Optimum),
+    Optimum(Box<Optimum>),
     /// No configuration inside the bounds reaches the target.
     Unreachable(NoOptimum),
 }
@@ -344,7 +344,7 @@ pub fn optimise(
     let evaluation = evaluator.evaluate(&design, &tables)?;
     let structurally_ok =
         evaluation.summary.max_q_alpha_total_pa_deg < space.max_q_alpha_total_pa_deg;
-    Ok(Outcome::Optimum(Optimum {
+    Ok(Outcome::Optimum(Box::new(Optimum {
         payload_kg,
         target_s,
         length_m: l_opt,
@@ -354,7 +354,7 @@ pub fn optimise(
         refinement_flights: job.flights.get() + 1,
         evaluation,
         structurally_ok,
-    }))
+    })))
 }
 
 /// The optima of every (payload, target) of the design space, in parallel; in the order of

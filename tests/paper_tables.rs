@@ -5,8 +5,11 @@
 //! with near-radial guidance (READING.md item 5); the other five entries are predictions.
 //! Tolerances are the issue's: l and d within +-3 % for 10 min and +-7 % for 15 min.
 //! These tests run whole design searches: run them in release mode (`cargo test --release`).
+//! Each mission's search runs once and is shared by the tests that need it.
 
+use std::collections::HashMap;
 use std::path::Path;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use srocket::mission::Mission;
 use srocket::search::{Optimum, SearchContext};
@@ -21,7 +24,21 @@ const PAPER: [(f64, f64, f64, f64); 6] = [
     (200.0, 900.0, 14.53, 0.73),
 ];
 
-fn optima(mission_file: &str) -> Vec<Optimum> {
+/// The optima of a shipped mission, searched once per test binary.
+fn optima(mission_file: &str) -> Arc<Vec<Optimum>> {
+    type Searched = Mutex<HashMap<String, Arc<OnceLock<Arc<Vec<Optimum>>>>>>;
+    static SEARCHED: OnceLock<Searched> = OnceLock::new();
+    let slot = SEARCHED
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap()
+        .entry(mission_file.to_string())
+        .or_default()
+        .clone();
+    slot.get_or_init(|| Arc::new(search(mission_file))).clone()
+}
+
+fn search(mission_file: &str) -> Vec<Optimum> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("missions")
         .join(mission_file);

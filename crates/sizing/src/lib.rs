@@ -1,5 +1,5 @@
 //! The scaling laws of Pallone, Pontani and Teofilatto (2018), section 2, read as
-//! `shared/paper/READING.md` items 1-5 say.
+//! `docs/READING.md` items 1-5 say.
 //!
 //! A single-stage solid rocket is defined by its total length l and diameter d; the nose, the
 //! fins, the masses, the thrust and the burn time follow:

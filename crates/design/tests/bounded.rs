@@ -1,0 +1,81 @@
+//! Every loop of the refinement ends, whatever the bounds and tolerances (a slenderness band a
+//! few ulp wide used to spin forever in the walk along the target contour).
+
+use design::{AeroSource, DesignProblem, DesignSpace, Evaluator, Outcome, Scenario};
+use dynamics::flight::{FlightOptions, Launch};
+use dynamics::{Earth, Epoch};
+
+fn problem(space: DesignSpace) -> DesignProblem {
+    let launch = Launch {
+        epoch: Epoch::from_utc(2026, 3, 20, 9, 25, 0.0).unwrap(),
+        latitude_rad: (-2.938f64).to_radians(),
+        longitude_rad: 40.213f64.to_radians(),
+        altitude_m: 1.0,
+        elevation_rad: 86f64.to_radians(),
+        heading_rad: 0.0,
+        speed_m_s: 8.0,
+    };
+    DesignProblem {
+        scenario: Scenario::new(
+            Earth::SPHERICAL,
+            launch,
+            &guidance::GuidanceSpec::NearRadial(None),
+            FlightOptions::paper(),
+        )
+        .unwrap(),
+        coefficients: sizing::Coefficients::paper(248.312),
+        space,
+        aero: AeroSource::Predicted(aero::TableAxes::paper_default()),
+    }
+}
+
+#[test]
+fn a_slenderness_band_of_one_ulp_ends_the_refinement() {
+    let space = DesignSpace {
+        payloads_kg: vec![50.0],
+        microgravity_targets_s: vec![600.0],
+        lengths_m: vec![7.0, 8.0],
+        diameters_m: vec![0.35, 0.40],
+        slenderness_min: 20.0,
+        slenderness_max: 20.000_000_000_000_004,
+        ..DesignSpace::default()
+    };
+    let problem = problem(space);
+    let evaluator = Evaluator::new(&problem);
+    let grid = design::sweep(&evaluator, &|_| {});
+    let outcome = design::optimise(&evaluator, &grid, 50.0, 600.0).unwrap();
+    match outcome {
+        Outcome::Optimum(o) => {
+            let s = o.length_m / o.diameter_m;
+            assert!(
+                (20.0..=20.000_000_000_001).contains(&s),
+                "l/d = {s}, expected inside the band [20, 20 + 4e-15] up to round-off"
+            );
+            // Brent on the bound, the probe's walk (at most 24 steps) and one last flight.
+            assert!(
+                o.refinement_flights < 100,
+                "{} refinement flights",
+                o.refinement_flights
+            );
+        }
+        Outcome::Unreachable(n) => panic!("expected an optimum: {}", n.reason),
+    }
+}
+
+#[test]
+fn a_target_out_of_reach_is_an_outcome_not_an_error() {
+    let space = DesignSpace {
+        payloads_kg: vec![50.0],
+        microgravity_targets_s: vec![5000.0],
+        lengths_m: vec![7.0, 8.0],
+        diameters_m: vec![0.35, 0.40],
+        ..DesignSpace::default()
+    };
+    let problem = problem(space);
+    let evaluator = Evaluator::new(&problem);
+    let grid = design::sweep(&evaluator, &|_| {});
+    match design::optimise(&evaluator, &grid, 50.0, 5000.0).unwrap() {
+        Outcome::Unreachable(n) => assert!(n.reason.contains("reaches 5000 s"), "{}", n.reason),
+        Outcome::Optimum(o) => panic!("5000 s reached at l = {} m", o.length_m),
+    }
+}

@@ -103,6 +103,20 @@ pub enum GuidanceArg {
     SunPointing,
 }
 
+impl GuidanceArg {
+    /// The law to fly instead of the mission's `current` one: the mission's own parameters when
+    /// it names the same law, else the guidance crate's defaults.
+    pub fn spec(self, current: &guidance::GuidanceSpec) -> guidance::GuidanceSpec {
+        use guidance::GuidanceSpec as G;
+        match (self, *current) {
+            (GuidanceArg::ConstantAttitude, _) => G::ConstantAttitude(Default::default()),
+            (GuidanceArg::NearRadial, _) => G::NearRadial(None),
+            (GuidanceArg::SunPointing, s @ G::SunPointing(_)) => s,
+            (GuidanceArg::SunPointing, _) => G::SunPointing(Default::default()),
+        }
+    }
+}
+
 /// `srocket size`.
 #[derive(Debug, Args)]
 pub struct SizeArgs {

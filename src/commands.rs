@@ -5,9 +5,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 
-use crate::cli::{
-    AeroArgs, CalibrateArgs, CheckArgs, FlyArgs, Format, GuidanceArg, RunArgs, SizeArgs,
-};
+use crate::cli::{AeroArgs, CalibrateArgs, CheckArgs, FlyArgs, Format, RunArgs, SizeArgs};
 use crate::mission::{LoadError, Mission, VehicleSpec};
 use dynamics::flight::StopAt;
 
@@ -64,11 +62,15 @@ pub fn load_mission(path: &Path) -> Result<Mission> {
     Mission::load(path).map_err(bad)
 }
 
-/// `srocket check`.
+/// `srocket check`: loads each mission and reads the files it names.
 pub fn check(args: &CheckArgs) -> Result<()> {
     let mut failed = 0;
     for path in &args.missions {
-        match Mission::load(path) {
+        let checked = Mission::load(path).and_then(|m| match m.resolve() {
+            Ok(_) => Ok(m),
+            Err(e) => Err(LoadError::Invalid(e)),
+        });
+        match checked {
             Ok(m) => println!(
                 "{}: ok ({}, guidance {})",
                 path.display(),
@@ -186,21 +188,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
 pub fn fly(args: &FlyArgs) -> Result<()> {
     let mut mission = load_mission(&args.mission)?;
     if let Some(g) = args.guidance {
-        mission.guidance = match g {
-            GuidanceArg::ConstantAttitude => crate::mission::GuidanceSpec::ConstantAttitude {
-                roll_rad: 0.0,
-                pitch_rad: None,
-                yaw_rad: None,
-            },
-            GuidanceArg::NearRadial => crate::mission::GuidanceSpec::NearRadial,
-            GuidanceArg::SunPointing => match mission.guidance {
-                s @ crate::mission::GuidanceSpec::SunPointing { .. } => s,
-                _ => crate::mission::GuidanceSpec::SunPointing {
-                    eta_rad: 10f64.to_radians(),
-                    iota_s_rad: std::f64::consts::FRAC_PI_2,
-                },
-            },
-        };
+        mission.guidance = g.spec(&mission.guidance);
     }
     let started = std::time::Instant::now();
     let ctx = crate::search::SearchContext::new(mission)?;
@@ -235,7 +223,7 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         &crate::outputs::record_for(&ctx, &prepared, &flight, &name, &[]),
     )
     .context("CSV of the samples")?;
-    let law = crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch)?;
+    let law = guidance::GuidanceLaw::build(&ctx.mission.guidance, &ctx.mission.launch)?;
     let summary = serde_json::json!({
         "srocket_version": env!("CARGO_PKG_VERSION"),
         "mission": ctx.mission.name,
@@ -381,19 +369,4 @@ pub fn calibrate(args: &CalibrateArgs) -> Result<()> {
         mission.guidance.name()
     );
     Ok(())
-}
-
-/// Reads an imported aerodynamic table.
-pub fn import_table(
-    path: &Path,
-    format: crate::mission::ImportFormat,
-    options: &aero::import::ImportOptions,
-) -> Result<aero::AeroTable> {
-    use crate::mission::ImportFormat;
-    let f = match format {
-        ImportFormat::DatcomFor006 => aero::import::Format::DatcomFor006,
-        ImportFormat::DatcomFor042 => aero::import::Format::DatcomFor042,
-        ImportFormat::RasAero => aero::import::Format::RasAeroCsv,
-    };
-    aero::import::load(path, f, options).map_err(bad)
 }

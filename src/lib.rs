@@ -6,7 +6,6 @@
 pub mod cli;
 pub mod commands;
 pub mod eng;
-pub mod guidance_glue;
 pub mod mission;
 pub mod outputs;
 pub mod report;

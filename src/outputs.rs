@@ -40,7 +40,7 @@ fn sizing_pairs(sized: Option<&sizing::SizedRocket>) -> Vec<(String, String)> {
 /// The sun's unit vector in ECEF at launch, for sun-pointing flights.
 fn sun_unit_ecef(ctx: &SearchContext) -> Option<nalgebra::Vector3<f64>> {
     use dynamics::Guidance as _;
-    let law = crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch).ok()?;
+    let law = guidance::GuidanceLaw::build(&ctx.mission.guidance, &ctx.mission.launch).ok()?;
     let s = law.sun_direction_eci()?;
     let theta = ctx.mission.launch.epoch.gmst_rad();
     Some(dynamics::frames::dcm_ecef_from_eci(theta) * s)

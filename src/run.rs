@@ -197,7 +197,7 @@ pub fn search(ctx: &SearchContext, quiet: bool) -> Result<(Vec<GridPoint>, RunRe
         grid_flights: grid.len(),
         grid_failures,
         total_flights: ctx.flights.load(std::sync::atomic::Ordering::Relaxed),
-        sun: crate::guidance_glue::build(&ctx.mission.guidance, &ctx.mission.launch)?
+        sun: guidance::GuidanceLaw::build(&ctx.mission.guidance, &ctx.mission.launch)?
             .sun_pointing_report()
             .copied(),
         timing: Timing {

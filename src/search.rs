@@ -24,8 +24,7 @@ use dynamics::flight::{Flight, FlightOptions, Motor, StopAt, Summary, Vehicle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::guidance_glue;
-use crate::mission::{AeroSource, Mission, VehicleSpec};
+use crate::mission::{Mission, VehicleSpec};
 
 /// Everything that does not change between the flights of one search.
 pub struct SearchContext {
@@ -39,6 +38,8 @@ pub struct SearchContext {
     pub earth: Earth,
     /// An imported table, shared by every configuration.
     pub imported: Option<Arc<AeroTable>>,
+    /// The explicit vehicle's motor (read from its file once).
+    pub motor: Option<Motor>,
     /// Flights flown so far (for progress and reports).
     pub flights: AtomicUsize,
 }
@@ -93,20 +94,7 @@ pub fn flight_options(
     stop_at: StopAt,
     sample_interval_s: Option<f64>,
 ) -> FlightOptions {
-    let f = &mission.flight;
-    FlightOptions {
-        formulation: f.formulation,
-        rtol: f.rtol,
-        atol_position_m: f.atol_position_m,
-        atol_velocity_m_s: f.atol_velocity_m_s,
-        atol_mass_kg: f.atol_mass_kg,
-        aero_ceiling_m: f.aero_ceiling_m,
-        microgravity_altitude_m: f.microgravity_altitude_m,
-        max_time_s: f.max_time_s,
-        stop_at,
-        sample_interval_s,
-        descent_attitude: f.descent_attitude,
-    }
+    mission.flight_options(stop_at, sample_interval_s)
 }
 
 /// A vehicle ready to fly, with its sizing.
@@ -137,22 +125,16 @@ impl SearchContext {
                 sizing::Coefficients::paper(crate::commands::CALIBRATED_ISP_S)
             }
         };
-        let imported = match &mission.aero_source {
-            AeroSource::Predicted => None,
-            AeroSource::Imported {
-                path,
-                format,
-                options,
-            } => Some(Arc::new(crate::commands::import_table(
-                path, *format, options,
-            )?)),
-        };
+        let resolved = mission
+            .resolve()
+            .map_err(crate::commands::BadInput::from_error)?;
         Ok(Self {
             mission,
             coefficients,
             atmosphere: Us76::new(),
             earth: Earth::SPHERICAL,
-            imported,
+            imported: resolved.imported,
+            motor: resolved.motor,
             flights: AtomicUsize::new(0),
         })
     }
@@ -250,7 +232,7 @@ impl SearchContext {
                 Ok(Prepared {
                     vehicle: Vehicle {
                         liftoff_mass_kg: e.liftoff_kg,
-                        motor: e.motor.clone(),
+                        motor: self.motor.clone().expect("resolved with the mission"),
                         coast_mass_kg: e.coast_kg,
                         aero_powered: table.clone(),
                         aero_coast: table,
@@ -263,7 +245,7 @@ impl SearchContext {
 
     /// Flies a prepared vehicle with the mission's guidance.
     pub fn fly(&self, prepared: &Prepared, options: &FlightOptions) -> Result<Flight> {
-        let guidance = guidance_glue::build(&self.mission.guidance, &self.mission.launch)?;
+        let guidance = guidance::GuidanceLaw::build(&self.mission.guidance, &self.mission.launch)?;
         self.flights.fetch_add(1, Ordering::Relaxed);
         Ok(dynamics::flight::fly(
             &self.earth,

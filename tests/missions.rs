@@ -3,7 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
-use srocket::mission::{GuidanceSpec, Mission, VehicleSpec};
+use guidance::{GuidanceSpec, SunPointingOptions};
+use srocket::mission::{Mission, VehicleSpec};
 
 fn missions_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("missions")
@@ -66,8 +67,8 @@ fn shipped_missions_carry_the_papers_parameters() {
             c, paper,
             "{file}: the paper's coefficients with the calibrated Isp"
         );
-        if let GuidanceSpec::SunPointing { eta_rad, .. } = m.guidance {
-            assert!((eta_rad.to_degrees() - 10.0).abs() < 1e-12);
+        if let GuidanceSpec::SunPointing(o) = m.guidance {
+            assert!((o.cone_half_angle_rad.to_degrees() - 10.0).abs() < 1e-12);
         }
     }
 }
@@ -289,4 +290,100 @@ fn fin_thickness_is_a_ratio_or_a_constant_plate() {
             .collect();
         assert!(line.parse::<usize>().is_ok_and(|l| l > 1), "{msg}");
     }
+}
+
+/// The one behaviour change of the typed missions: iota_s defaults to +90 deg (the README's and
+/// the guidance crate's value) for a mission without `iota_s_deg` and for `--guidance
+/// sun-pointing`; it used to be 0 deg for missions. No shipped mission relied on it (the sun
+/// mission writes 90).
+#[test]
+fn iota_s_defaults_to_90_deg_everywhere() {
+    let crate_default = SunPointingOptions::default().sun_body_angle_rad;
+    assert_eq!(crate_default, std::f64::consts::FRAC_PI_2, "guidance crate");
+    let text = sun_text().replace("iota_s_deg = 90.0", "");
+    let m = Mission::from_toml(Path::new("no_iota.toml"), &text).unwrap_or_else(|e| panic!("{e}"));
+    let GuidanceSpec::SunPointing(o) = m.guidance else {
+        panic!("sun pointing expected, got {:?}", m.guidance)
+    };
+    assert_eq!(
+        o.sun_body_angle_rad, crate_default,
+        "mission without iota_s_deg"
+    );
+    let radial = Mission::load(&missions_dir().join("malindi_radial.toml")).unwrap();
+    let GuidanceSpec::SunPointing(cli) =
+        srocket::cli::GuidanceArg::SunPointing.spec(&radial.guidance)
+    else {
+        panic!("--guidance sun-pointing gives the sun-pointing law")
+    };
+    assert_eq!(
+        cli,
+        SunPointingOptions::default(),
+        "--guidance sun-pointing"
+    );
+    // a mission that is already sun-pointing keeps its own parameters
+    assert_eq!(
+        srocket::cli::GuidanceArg::SunPointing.spec(&m.guidance),
+        m.guidance
+    );
+}
+
+/// A choice is a serde enum: an unknown variant is refused at its value, a key of another
+/// variant at the key, each with line and column, beside the other problems of the file.
+#[test]
+fn unknown_variants_and_misplaced_keys_are_placed() {
+    let text = sun_text()
+        .replace(
+            "nose = { shape = \"parabolic\", k = 1.0 }",
+            "nose = { shape = \"ogive\", k = 1.0 }",
+        )
+        .replace("formulation = \"cartesian\"", "formulation = \"polar\"")
+        .replace("iota_s_deg = 90.0", "iota_s_deg = 90.0\nroll_deg = 5.0")
+        .replace("latitude_deg = -2.938", "latitude_deg = -95.0");
+    let msg = problems_of(&text);
+    let line = |needle: &str| text.lines().position(|l| l.starts_with(needle)).unwrap() + 1;
+    let (nose, formulation, roll) = (line("nose = "), line("formulation = "), line("roll_deg"));
+    for needle in [
+        format!(
+            "bad.toml:{nose}:18: `vehicle.sized.nose.shape`: \"ogive\" is not one of \"parabolic\""
+        ),
+        format!(
+            "bad.toml:{formulation}:15: `flight.formulation`: \"polar\" is not one of \"cartesian\", \"spherical\""
+        ),
+        format!(
+            "bad.toml:{roll}:1: `guidance.roll_deg`: is not a parameter of law \"sun_pointing\""
+        ),
+        "`launch.latitude_deg`: -95 deg is out of range".to_string(),
+    ] {
+        assert!(msg.contains(&needle), "`{needle}` missing from\n{msg}");
+    }
+    assert!(msg.contains("has 4 problems"), "{msg}");
+}
+
+/// Loading reads no file but the mission; resolving reads the thrust curve and names the key,
+/// the mission file and line, and the curve's file.
+#[test]
+fn loading_is_pure_and_resolving_reads_the_named_files() {
+    let text = std::fs::read_to_string(missions_dir().join("demo_explicit.toml")).unwrap();
+    let missing = text.replace("motors/srocket_demo_m.eng", "motors/no_such_motor.eng");
+    let path = missions_dir().join("missing_motor.toml");
+    let m = Mission::from_toml(&path, &missing).unwrap_or_else(|e| panic!("{e}"));
+    let err = m.resolve().expect_err("the motor file does not exist");
+    let msg = err.to_string();
+    let line = missing
+        .lines()
+        .position(|l| l.starts_with("file = "))
+        .unwrap()
+        + 1;
+    assert!(
+        msg.contains(&format!(
+            "missing_motor.toml:{line}:8: `vehicle.explicit.motor.file`"
+        )) && msg.contains("no_such_motor.eng"),
+        "{msg}"
+    );
+    let ok = Mission::load(&missions_dir().join("demo_explicit.toml")).unwrap();
+    let resolved = ok.resolve().unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(
+        resolved.motor,
+        Some(dynamics::flight::Motor::Curve { .. })
+    ));
 }

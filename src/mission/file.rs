@@ -1,43 +1,46 @@
-//! The mission file as written: plain serde structs, `deny_unknown_fields`, no unit conversion
-//! and no range checks (those are in [`super::Mission::from_file`]).
+//! The mission file as written: serde types with `deny_unknown_fields`, a serde enum for every
+//! choice, no unit conversion and no range checks (those are in [`super::Mission::from_toml`]).
 //!
 //! Units are in the key names (`_deg`, `_m`, `_kg`, `_s`); angles are degrees here and radians
 //! everywhere after validation.
+//!
+//! Choices with parameters are internally tagged in the file (`law = "sun_pointing"` beside
+//! `eta_deg`); [`super::read`] hands each one to serde as the externally tagged enum below, so
+//! an unknown variant and a key that belongs to another variant are serde errors with a span.
+//! Choices that take the place of a downstream type (the nose shape, the fin profile, the
+//! formulation, ...) deserialize straight into it through a `serde(remote)` definition.
+//! Optional keys with a default carry it here, once.
 
 use serde::Deserialize;
 
-/// The whole file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The whole file, each section as read. A section is `None` when it is absent or could not be
+/// read (the reader then reported why, and lists it in `unreadable`).
+#[derive(Debug, Clone, Default)]
 pub struct MissionFile {
     /// Must be 1.
-    pub schema_version: i64,
+    pub schema_version: Option<i64>,
     /// A short name for reports.
-    pub name: String,
+    pub name: Option<String>,
     /// Free text.
-    #[serde(default)]
     pub description: Option<String>,
-    /// The launch (paper Table 4).
-    pub launch: LaunchFile,
-    /// The Earth model.
-    #[serde(default)]
+    /// `[launch]` (paper Table 4).
+    pub launch: Option<LaunchFile>,
+    /// `[earth]`.
     pub earth: Option<EarthFile>,
-    /// The vehicle.
-    pub vehicle: VehicleFile,
-    /// The design search (required for sized vehicles).
-    #[serde(default)]
+    /// `[vehicle]`.
+    pub vehicle: Option<VehicleFile>,
+    /// `[design]` (required for sized vehicles).
     pub design: Option<DesignFile>,
-    /// The guidance law.
-    pub guidance: GuidanceFile,
-    /// Aerodynamic tables.
-    #[serde(default)]
+    /// `[guidance]`.
+    pub guidance: Option<GuidanceFile>,
+    /// `[aero]`.
     pub aero: Option<AeroFile>,
-    /// Flight and integrator settings.
-    #[serde(default)]
+    /// `[flight]`.
     pub flight: Option<FlightFile>,
-    /// What a run writes.
-    #[serde(default)]
+    /// `[output]`.
     pub output: Option<OutputFile>,
+    /// Top-level keys whose value could not be read.
+    pub unreadable: Vec<String>,
 }
 
 /// `[launch]`.
@@ -64,20 +67,69 @@ pub struct LaunchFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EarthFile {
-    /// "spherical" (the paper's; READING.md item 10). WGS-84 and J2 are not implemented yet.
-    pub model: String,
+    /// The model.
+    pub model: EarthModel,
 }
 
-/// `[vehicle]`: exactly one of `sized` and `explicit`.
+/// `[earth] model`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EarthModel {
+    /// The paper's (READING.md item 10). WGS-84 and J2 are not implemented yet.
+    Spherical,
+}
+
+/// `[vehicle]`: `[vehicle.sized]` or `[vehicle.explicit]`.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VehicleFile {
+#[serde(rename_all = "snake_case")]
+pub enum VehicleFile {
     /// The paper's scaling laws from (l, d).
-    #[serde(default)]
-    pub sized: Option<SizedFile>,
+    Sized(Box<SizedFile>),
     /// A real vehicle.
-    #[serde(default)]
-    pub explicit: Option<ExplicitFile>,
+    Explicit(Box<ExplicitFile>),
+}
+
+/// The nose shapes of [`aero::NoseShape`], tagged by `shape` in the file.
+#[derive(Deserialize)]
+#[serde(
+    remote = "aero::NoseShape",
+    rename_all = "snake_case",
+    deny_unknown_fields
+)]
+enum NoseShapeDef {
+    /// Parabolic series.
+    Parabolic {
+        /// K.
+        k: f64,
+    },
+    /// Power series.
+    Power {
+        /// n.
+        n: f64,
+    },
+    /// Tangent ogive.
+    TangentOgive {},
+    /// Cone.
+    Cone {},
+    /// Haack series.
+    Haack {
+        /// C.
+        c: f64,
+    },
+    /// Ellipsoid.
+    Ellipsoid {},
+}
+
+/// The fin profiles of [`aero::FinProfile`].
+#[derive(Deserialize)]
+#[serde(remote = "aero::FinProfile", rename_all = "snake_case")]
+enum FinProfileDef {
+    /// Double wedge.
+    DoubleWedge,
+    /// Flat plate.
+    FlatPlate,
+    /// Hexagonal.
+    Hexagonal,
 }
 
 /// `[vehicle.sized]`: every coefficient of section 2.
@@ -110,31 +162,16 @@ pub struct SizedFile {
     pub tail_taper_ratio: f64,
     /// Fin trailing-edge sweep, deg.
     pub fin_trailing_edge_sweep_deg: f64,
-    /// Nose shape.
-    pub nose: NoseShapeFile,
-    /// Fin profile: "double_wedge", "flat_plate" or "hexagonal".
-    pub fin_profile: String,
+    /// Nose shape (`nose = { shape = "parabolic", k = 1.0 }`).
+    #[serde(with = "NoseShapeDef")]
+    pub nose: aero::NoseShape,
+    /// Fin profile.
+    #[serde(with = "FinProfileDef")]
+    pub fin_profile: aero::FinProfile,
     /// Fin thickness / chord.
     pub fin_thickness_ratio: f64,
     /// Table 2.
     pub auxiliary_mass: AuxiliaryMassFile,
-}
-
-/// A nose shape.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct NoseShapeFile {
-    /// "parabolic", "power", "tangent_ogive", "cone" or "haack".
-    pub shape: String,
-    /// Parabolic-series K (shape = "parabolic").
-    #[serde(default)]
-    pub k: Option<f64>,
-    /// Power-series exponent n (shape = "power").
-    #[serde(default)]
-    pub n: Option<f64>,
-    /// Haack C (shape = "haack").
-    #[serde(default)]
-    pub c: Option<f64>,
 }
 
 /// `[vehicle.sized.auxiliary_mass]` (Table 2).
@@ -166,24 +203,16 @@ pub struct ExplicitFile {
     /// Masses.
     pub mass: ExplicitMassFile,
     /// Motor.
-    pub motor: ExplicitMotorFile,
+    pub motor: MotorFile,
 }
 
-/// `[vehicle.explicit.nose]`.
+/// `[vehicle.explicit.nose]`: a shape (tagged by `shape`) and its length.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExplicitNoseFile {
-    /// Shape name as in [`NoseShapeFile`].
-    pub shape: String,
-    /// Parameters.
-    #[serde(default)]
-    pub k: Option<f64>,
-    /// Parameters.
-    #[serde(default)]
-    pub n: Option<f64>,
-    /// Parameters.
-    #[serde(default)]
-    pub c: Option<f64>,
+    /// The shape and its parameter.
+    #[serde(with = "NoseShapeDef")]
+    pub shape: aero::NoseShape,
     /// Length, m.
     pub length_m: f64,
 }
@@ -231,8 +260,9 @@ pub struct ExplicitFinsFile {
     /// Constant thickness of a plate fin, m (or give `thickness_ratio`).
     #[serde(default)]
     pub thickness_m: Option<f64>,
-    /// "double_wedge", "flat_plate" or "hexagonal".
-    pub profile: String,
+    /// Section profile.
+    #[serde(with = "FinProfileDef")]
+    pub profile: aero::FinProfile,
 }
 
 /// `[vehicle.explicit.mass]`.
@@ -247,21 +277,22 @@ pub struct ExplicitMassFile {
     pub coast_kg: f64,
 }
 
-/// `[vehicle.explicit.motor]`.
+/// `[vehicle.explicit.motor]`, tagged by `kind`.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExplicitMotorFile {
-    /// "constant" or "curve".
-    pub kind: String,
-    /// Constant thrust, N.
-    #[serde(default)]
-    pub thrust_n: Option<f64>,
-    /// Burn time, s.
-    #[serde(default)]
-    pub burn_time_s: Option<f64>,
-    /// RASP `.eng` thrust curve, relative to the mission file.
-    #[serde(default)]
-    pub file: Option<String>,
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum MotorFile {
+    /// Constant thrust.
+    Constant {
+        /// Thrust, N.
+        thrust_n: f64,
+        /// Burn time, s.
+        burn_time_s: f64,
+    },
+    /// A RASP `.eng` thrust curve.
+    Curve {
+        /// The file, relative to the mission file.
+        file: String,
+    },
 }
 
 /// `[design]`.
@@ -273,9 +304,9 @@ pub struct DesignFile {
     /// Delta T_mg targets, s.
     pub microgravity_targets_s: Vec<f64>,
     /// l grid.
-    pub length_m: RangeFile,
+    pub length_m: GridFile,
     /// d grid.
-    pub diameter_m: RangeFile,
+    pub diameter_m: GridFile,
     /// l/d bounds (eq. 30).
     pub slenderness: BoundsFile,
     /// Precision of the refined optimum, m.
@@ -289,7 +320,7 @@ pub struct DesignFile {
 /// An inclusive range with a step.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct RangeFile {
+pub struct GridFile {
     /// First value.
     pub min: f64,
     /// Last value.
@@ -308,39 +339,42 @@ pub struct BoundsFile {
     pub max: f64,
 }
 
-/// `[guidance]`.
+/// `[guidance]`, tagged by `law`.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GuidanceFile {
-    /// "constant_attitude", "near_radial" or "sun_pointing".
-    pub law: String,
-    /// Constant attitude: roll phi, deg (default 0).
-    #[serde(default)]
-    pub roll_deg: Option<f64>,
-    /// Constant attitude: pitch theta, deg (default the launch elevation).
-    #[serde(default)]
-    pub pitch_deg: Option<f64>,
-    /// Constant attitude: heading (yaw psi from north), deg (default the launch azimuth).
-    #[serde(default)]
-    pub yaw_deg: Option<f64>,
-    /// Sun-pointing: cone half-angle eta about the zenith, deg.
-    #[serde(default)]
-    pub eta_deg: Option<f64>,
-    /// Sun-pointing: the sun's angle in the body frame iota_s, deg.
-    #[serde(default)]
-    pub iota_s_deg: Option<f64>,
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum GuidanceFile {
+    /// Eq. (23).
+    ConstantAttitude {
+        /// Roll phi, deg (default 0).
+        #[serde(default)]
+        roll_deg: Option<f64>,
+        /// Pitch theta, deg (default the launch elevation).
+        #[serde(default)]
+        pitch_deg: Option<f64>,
+        /// Heading (yaw psi from north), deg (default the launch azimuth).
+        #[serde(default)]
+        yaw_deg: Option<f64>,
+    },
+    /// Eq. (24).
+    NearRadial {},
+    /// Eq. (25)-(29).
+    SunPointing {
+        /// Cone half-angle eta about the zenith, deg.
+        eta_deg: f64,
+        /// The sun's angle in the body frame iota_s, deg (default: the guidance crate's,
+        /// [`guidance::SunPointingOptions::default`]).
+        #[serde(default)]
+        iota_s_deg: Option<f64>,
+    },
 }
 
-/// `[aero]`.
+/// `[aero]`: where the tables come from (tagged by `source`, default `"predicted"`) and the
+/// axes of a predicted table.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AeroFile {
-    /// "predicted" (default), "datcom_for006", "datcom_for042" or "rasaero".
-    #[serde(default)]
-    pub source: Option<String>,
-    /// Imported file, relative to the mission file.
-    #[serde(default)]
-    pub path: Option<String>,
+    /// The source and its keys.
+    pub source: AeroSourceFile,
     /// Mach axis.
     #[serde(default)]
     pub mach: Option<Vec<f64>>,
@@ -353,69 +387,143 @@ pub struct AeroFile {
     /// Sideslip axis, deg.
     #[serde(default)]
     pub beta_deg: Option<Vec<f64>>,
-    /// Imported tables: reference area, m^2 (overrides DATCOM's printed REF AREA; required for
-    /// for042 and RASAero files).
+}
+
+/// `[aero] source`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum AeroSourceFile {
+    /// srocket's semi-empirical prediction.
+    Predicted {},
+    /// Missile DATCOM printed output.
+    DatcomFor006(ImportFile),
+    /// Missile DATCOM CSV output.
+    DatcomFor042(ImportFile),
+    /// RASAero II CSV export.
+    Rasaero(ImportFile),
+}
+
+/// The keys of an imported table.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImportFile {
+    /// The file, relative to the mission file.
+    pub path: String,
+    /// Reference area, m^2 (overrides DATCOM's printed REF AREA; required for for042 and
+    /// RASAero files).
     #[serde(default)]
     pub reference_area_m2: Option<f64>,
-    /// Imported tables: the length the Reynolds number is taken on (total length), m.
-    #[serde(default)]
-    pub reference_length_m: Option<f64>,
-    /// Imported DATCOM for042 tables: length unit of a Reynolds-per-length column, m.
+    /// The length the Reynolds number is taken on (total length), m.
+    pub reference_length_m: f64,
+    /// DATCOM for042 tables: length unit of a Reynolds-per-length column, m.
     #[serde(default)]
     pub datcom_length_unit_m: Option<f64>,
-    /// Imported RASAero tables: which drag column, "off" (default) or "on".
-    #[serde(default)]
-    pub rasaero_power: Option<String>,
+    /// RASAero tables: which drag column.
+    #[serde(default, with = "RasAeroPowerDef")]
+    pub rasaero_power: aero::import::RasAeroPower,
 }
 
-/// `[flight]`.
+/// [`aero::import::RasAeroPower`].
+#[derive(Deserialize)]
+#[serde(remote = "aero::import::RasAeroPower", rename_all = "snake_case")]
+enum RasAeroPowerDef {
+    /// Motor off.
+    Off,
+    /// Motor burning.
+    On,
+}
+
+/// [`dynamics::flight::Formulation`].
+#[derive(Deserialize)]
+#[serde(remote = "dynamics::flight::Formulation", rename_all = "snake_case")]
+enum FormulationDef {
+    /// Cartesian ECEF.
+    Cartesian,
+    /// Eq. (22) as written.
+    Spherical,
+}
+
+/// [`dynamics::flight::DescentAttitude`].
+#[derive(Deserialize)]
+#[serde(
+    remote = "dynamics::flight::DescentAttitude",
+    rename_all = "snake_case"
+)]
+enum DescentAttitudeDef {
+    /// Zero incidence.
+    Weathervane,
+    /// The law's attitude.
+    Guidance,
+}
+
+/// `[flight]`: every key optional.
+///
+/// MERGE: these physics defaults belong to the dynamics crate's `FlightModel` (being split out
+/// of `FlightOptions`); they are written here, once, until it has a `Default`.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct FlightFile {
-    /// "cartesian" (default) or "spherical" (eq. 22 as written).
-    #[serde(default)]
-    pub formulation: Option<String>,
+    /// Equations integrated (default Cartesian).
+    #[serde(with = "FormulationDef")]
+    pub formulation: dynamics::flight::Formulation,
     /// Relative tolerance.
-    #[serde(default)]
-    pub rtol: Option<f64>,
+    pub rtol: f64,
     /// Absolute tolerance on positions, m.
-    #[serde(default)]
-    pub atol_position_m: Option<f64>,
+    pub atol_position_m: f64,
     /// Absolute tolerance on velocities, m/s.
-    #[serde(default)]
-    pub atol_velocity_m_s: Option<f64>,
+    pub atol_velocity_m_s: f64,
     /// Absolute tolerance on mass, kg.
-    #[serde(default)]
-    pub atol_mass_kg: Option<f64>,
+    pub atol_mass_kg: f64,
     /// Aerodynamic forces below this altitude, km.
-    #[serde(default)]
-    pub aero_ceiling_km: Option<f64>,
+    pub aero_ceiling_km: f64,
     /// Microgravity above this altitude, km.
-    #[serde(default)]
-    pub microgravity_altitude_km: Option<f64>,
+    pub microgravity_altitude_km: f64,
     /// Longest flight, s.
-    #[serde(default)]
-    pub max_time_s: Option<f64>,
-    /// Attitude of the falling ogive inside the atmosphere: "weathervane" (default, zero
-    /// incidence) or "guidance" (the law's attitude, READING.md item 17 taken literally).
-    #[serde(default)]
-    pub descent_attitude: Option<String>,
+    pub max_time_s: f64,
+    /// Attitude of the falling ogive inside the atmosphere: weathervane (default, zero
+    /// incidence) or guidance (the law's attitude, READING.md item 17 taken literally).
+    #[serde(with = "DescentAttitudeDef")]
+    pub descent_attitude: dynamics::flight::DescentAttitude,
 }
 
-/// `[output]`.
+impl Default for FlightFile {
+    fn default() -> Self {
+        Self {
+            formulation: dynamics::flight::Formulation::Cartesian,
+            rtol: 1e-9,
+            atol_position_m: 1e-3,
+            atol_velocity_m_s: 1e-6,
+            atol_mass_kg: 1e-6,
+            // paper 4.2 and 4: 100 km for both
+            aero_ceiling_km: 100.0,
+            microgravity_altitude_km: 100.0,
+            max_time_s: 3600.0,
+            descent_attitude: dynamics::flight::DescentAttitude::Weathervane,
+        }
+    }
+}
+
+/// `[output]`: every key optional.
 #[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct OutputFile {
-    /// Output directory, relative to the current directory.
-    #[serde(default)]
+    /// Output directory, relative to the current directory (default `out/<name>`).
     pub directory: Option<String>,
-    /// Which trajectories get an MCAP log: "none", "optima" (default) or "all".
-    #[serde(default)]
-    pub log: Option<String>,
+    /// Which trajectories get an MCAP log.
+    pub log: super::model::LogSelection,
     /// Sample rate of logged trajectories, Hz.
-    #[serde(default)]
-    pub sample_rate_hz: Option<f64>,
+    pub sample_rate_hz: f64,
     /// Write SVG plots.
-    #[serde(default)]
-    pub plots: Option<bool>,
+    pub plots: bool,
+}
+
+impl Default for OutputFile {
+    fn default() -> Self {
+        Self {
+            directory: None,
+            log: super::model::LogSelection::Optima,
+            sample_rate_hz: 10.0,
+            plots: true,
+        }
+    }
 }

@@ -71,6 +71,30 @@ pub fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
     best.map(|b| line_column(text, b))
 }
 
+/// The dotted key path (`a.b[2].c`) at byte `offset`: the deepest key whose name or value
+/// covers it. `None` outside every key.
+pub fn path_at(table: &DeTable<'_>, offset: usize) -> Option<String> {
+    let covers = |s: std::ops::Range<usize>| s.start <= offset && offset < s.end.max(s.start + 1);
+    fn within(value: &DeValue<'_>, offset: usize, path: String) -> Option<String> {
+        match value {
+            DeValue::Table(t) => path_at(t, offset).map(|p| format!("{path}.{p}")),
+            DeValue::Array(a) => a.iter().enumerate().find_map(|(i, v)| {
+                let item = format!("{path}[{i}]");
+                within(v.get_ref(), offset, item.clone()).or_else(|| {
+                    let s = v.span();
+                    (s.start <= offset && offset < s.end).then_some(item)
+                })
+            }),
+            _ => None,
+        }
+    }
+    table.iter().find_map(|(key, value)| {
+        let name = key.get_ref().to_string();
+        within(value.get_ref(), offset, name.clone())
+            .or_else(|| (covers(key.span()) || covers(value.span())).then_some(name))
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -85,5 +109,10 @@ mod tests {
         assert_eq!(locate(text, "b.items[1].x"), Some((9, 5)));
         // A missing key falls back to the deepest part that exists.
         assert_eq!(locate(text, "b.missing").map(|p| p.0), Some(2));
+        let root = DeTable::parse(text).unwrap();
+        let at = |needle: &str| path_at(root.get_ref(), text.find(needle).unwrap());
+        assert_eq!(at("2.5").as_deref(), Some("b.c"));
+        assert_eq!(at("3]").as_deref(), Some("b.list[2]"));
+        assert_eq!(at("x = 7").as_deref(), Some("b.items[1].x"));
     }
 }

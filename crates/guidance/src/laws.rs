@@ -418,16 +418,40 @@ impl Guidance for SunPointing {
 // Factory
 // ---------------------------------------------------------------------------------------------
 
-/// Which law to fly, with its parameters (SI, rad); the mission file maps onto this.
+/// The attitude of the constant-attitude law relative to LI, rad; each angle left `None` takes
+/// the default of [`ConstantAttitude::from_launch`] (roll 0, pitch gamma_R0, yaw the launch
+/// azimuth).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ConstantAttitudeOptions {
+    /// Roll phi, rad.
+    pub roll_rad: Option<f64>,
+    /// Pitch theta, rad.
+    pub pitch_rad: Option<f64>,
+    /// Yaw psi from north towards east, rad.
+    pub yaw_rad: Option<f64>,
+}
+
+/// Which law to fly, with its parameters (SI, rad); the mission file and the command line map
+/// onto this, and its defaults are the only ones.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum GuidanceSpec {
-    /// Eq. (23). `None`: the defaults of [`ConstantAttitude::from_launch`]; otherwise
-    /// (roll, pitch, yaw) relative to LI.
-    ConstantAttitude(Option<[f64; 3]>),
+    /// Eq. (23).
+    ConstantAttitude(ConstantAttitudeOptions),
     /// Eq. (24). `None`: gamma_R0 = the launch elevation; otherwise that initial pitch.
     NearRadial(Option<f64>),
     /// Eq. (25)-(29).
     SunPointing(SunPointingOptions),
+}
+
+impl GuidanceSpec {
+    /// The law's name as mission files and reports write it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::ConstantAttitude(_) => "constant_attitude",
+            Self::NearRadial(_) => "near_radial",
+            Self::SunPointing(_) => "sun_pointing",
+        }
+    }
 }
 
 /// One of the three laws, built from the mission parameters.
@@ -445,11 +469,14 @@ impl GuidanceLaw {
     /// Builds the law of `spec` for `launch`.
     pub fn build(spec: &GuidanceSpec, launch: &Launch) -> Result<Self, GuidanceError> {
         Ok(match *spec {
-            GuidanceSpec::ConstantAttitude(None) => {
-                Self::ConstantAttitude(ConstantAttitude::from_launch(launch)?)
-            }
-            GuidanceSpec::ConstantAttitude(Some([roll, pitch, yaw])) => {
-                Self::ConstantAttitude(ConstantAttitude::with_angles(launch, roll, pitch, yaw)?)
+            GuidanceSpec::ConstantAttitude(o) => {
+                let (roll, pitch, yaw) = ConstantAttitude::from_launch(launch)?.angles_rad();
+                Self::ConstantAttitude(ConstantAttitude::with_angles(
+                    launch,
+                    o.roll_rad.unwrap_or(roll),
+                    o.pitch_rad.unwrap_or(pitch),
+                    o.yaw_rad.unwrap_or(yaw),
+                )?)
             }
             GuidanceSpec::NearRadial(None) => Self::NearRadial(NearRadial::from_launch(launch)?),
             GuidanceSpec::NearRadial(Some(g)) => {

@@ -42,8 +42,8 @@ pub mod laws;
 pub mod sun;
 
 pub use laws::{
-    ConstantAttitude, GuidanceLaw, GuidanceSpec, NearRadial, SunPointing, SunPointingOptions,
-    SunPointingReport, launch_azimuth_rad, thrust_angles_of_attitude,
+    ConstantAttitude, ConstantAttitudeOptions, GuidanceLaw, GuidanceSpec, NearRadial, SunPointing,
+    SunPointingOptions, SunPointingReport, launch_azimuth_rad, thrust_angles_of_attitude,
 };
 pub use sun::{SunAtSite, SunEquatorial, sun_at_site, sun_equatorial};
 

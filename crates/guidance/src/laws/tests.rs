@@ -406,9 +406,16 @@ fn sun_pointing_at_real_epochs_malindi() {
 fn factory_builds_each_law() {
     let l = launch();
     let specs = [
-        (GuidanceSpec::ConstantAttitude(None), "constant_attitude"),
         (
-            GuidanceSpec::ConstantAttitude(Some([0.0, 1.0, 0.5])),
+            GuidanceSpec::ConstantAttitude(Default::default()),
+            "constant_attitude",
+        ),
+        (
+            GuidanceSpec::ConstantAttitude(ConstantAttitudeOptions {
+                roll_rad: Some(0.0),
+                pitch_rad: Some(1.0),
+                yaw_rad: Some(0.5),
+            }),
             "constant_attitude",
         ),
         (GuidanceSpec::NearRadial(None), "near_radial"),

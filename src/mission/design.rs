@@ -1,0 +1,205 @@
+//! `[design]`, `[aero]`, `[flight]` and `[output]`: the design search, the aerodynamic source
+//! and axes, the flight physics and what a run writes.
+
+use std::path::{Path, PathBuf};
+
+use aero::TableAxes;
+use dynamics::flight::{FlightOptions, Formulation, Launch, StopAt};
+
+use super::check::Validator;
+use super::file::{AeroFile, AeroSourceFile, DesignFile, FlightFile, ImportFile, OutputFile};
+use super::model::{AeroSource, DesignSpace, OutputSettings, slug};
+use super::ranges::{self as r, Bound, Range};
+
+impl Validator<'_> {
+    /// `[design]`.
+    pub(super) fn design(&mut self, d: &DesignFile) -> DesignSpace {
+        if d.payloads_kg.is_empty() {
+            self.problem(
+                "design.payloads_kg",
+                "needs at least one payload mass".into(),
+            );
+        }
+        self.each("design.payloads_kg", &d.payloads_kg, &r::PAYLOAD_KG);
+        if d.microgravity_targets_s.is_empty() {
+            self.problem(
+                "design.microgravity_targets_s",
+                "needs at least one target".into(),
+            );
+        }
+        self.each(
+            "design.microgravity_targets_s",
+            &d.microgravity_targets_s,
+            &r::MICROGRAVITY_TARGET_S,
+        );
+        let smin = self.check(
+            "design.slenderness.min",
+            d.slenderness.min,
+            &r::SLENDERNESS_MIN,
+        );
+        let smax = self.check(
+            "design.slenderness.max",
+            d.slenderness.max,
+            &Range::new(
+                Bound::Open(smin),
+                Bound::Closed(r::SLENDERNESS_MAX_LIMIT),
+                "",
+            ),
+        );
+        DesignSpace {
+            payloads_kg: d.payloads_kg.clone(),
+            microgravity_targets_s: d.microgravity_targets_s.clone(),
+            lengths_m: self.grid("design.length_m", &d.length_m, "m"),
+            diameters_m: self.grid("design.diameter_m", &d.diameter_m, "m"),
+            slenderness_min: smin,
+            slenderness_max: smax,
+            length_tolerance_m: self.check(
+                "design.length_tolerance_m",
+                d.length_tolerance_m,
+                &r::LENGTH_TOLERANCE_M,
+            ),
+            diameter_tolerance_m: self.check(
+                "design.diameter_tolerance_m",
+                d.diameter_tolerance_m,
+                &r::DIAMETER_TOLERANCE_M,
+            ),
+            max_q_alpha_total_pa_deg: self.check(
+                "design.max_q_alpha_total_pa_deg",
+                d.max_q_alpha_total_pa_deg,
+                &r::MAX_Q_ALPHA_TOTAL_PA_DEG,
+            ),
+        }
+    }
+
+    /// `[aero]` (absent: predicted tables on the paper's axes).
+    pub(super) fn aero(
+        &mut self,
+        base_dir: &Path,
+        a: Option<&AeroFile>,
+    ) -> (AeroSource, Option<TableAxes>) {
+        let default = TableAxes::paper_default();
+        let Some(a) = a else {
+            return (AeroSource::Predicted, Some(default));
+        };
+        let import = |format, i: &ImportFile, v: &mut Self| AeroSource::Imported {
+            path: base_dir.join(&i.path),
+            format,
+            options: aero::import::ImportOptions {
+                reference_area_m2: v.check_some(
+                    "aero.reference_area_m2",
+                    i.reference_area_m2,
+                    &r::REFERENCE_AREA_M2,
+                ),
+                reynolds_length_m: Some(v.check(
+                    "aero.reference_length_m",
+                    i.reference_length_m,
+                    &r::REFERENCE_LENGTH_M,
+                )),
+                datcom_length_unit_m: v.check_some(
+                    "aero.datcom_length_unit_m",
+                    i.datcom_length_unit_m,
+                    &r::DATCOM_LENGTH_UNIT_M,
+                ),
+                rasaero_power: i.rasaero_power,
+                axisymmetric_sideslip: true,
+            },
+        };
+        use aero::import::Format;
+        let source = match &a.source {
+            AeroSourceFile::Predicted {} => AeroSource::Predicted,
+            AeroSourceFile::DatcomFor006(i) => import(Format::DatcomFor006, i, self),
+            AeroSourceFile::DatcomFor042(i) => import(Format::DatcomFor042, i, self),
+            AeroSourceFile::Rasaero(i) => import(Format::RasAeroCsv, i, self),
+        };
+        let mach = a.mach.clone().unwrap_or(default.mach.clone());
+        let reynolds = a.reynolds.clone().unwrap_or(default.reynolds.clone());
+        let degrees = |rad: &[f64]| rad.iter().map(|x| x.to_degrees()).collect();
+        let alpha_deg = a.alpha_deg.clone().unwrap_or(degrees(&default.alpha_rad));
+        let beta_deg = a.beta_deg.clone().unwrap_or(degrees(&default.beta_rad));
+        let before = self.problems.len();
+        self.axis("aero.mach", &mach, &r::MACH, false);
+        self.axis("aero.reynolds", &reynolds, &r::REYNOLDS, false);
+        self.axis("aero.alpha_deg", &alpha_deg, &r::INCIDENCE_DEG, true);
+        self.axis("aero.beta_deg", &beta_deg, &r::INCIDENCE_DEG, true);
+        let axes = (self.problems.len() == before).then(|| TableAxes {
+            mach,
+            reynolds,
+            alpha_rad: alpha_deg.iter().map(|x| x.to_radians()).collect(),
+            beta_rad: beta_deg.iter().map(|x| x.to_radians()).collect(),
+        });
+        (source, axes)
+    }
+
+    /// `[flight]`: the flight physics, in the dynamics crate's type.
+    ///
+    /// MERGE: this is the one place that fills the physics fields of `FlightOptions`; it
+    /// becomes `-> FlightModel` when the dynamics crate splits the options.
+    pub(super) fn flight_model(
+        &mut self,
+        f: &FlightFile,
+        launch: Option<&Launch>,
+    ) -> FlightOptions {
+        if f.formulation == Formulation::Spherical
+            && launch.is_some_and(|l| {
+                l.elevation_rad >= std::f64::consts::FRAC_PI_2 - 1e-9 || l.speed_m_s <= 0.0
+            })
+        {
+            self.problem(
+                "flight.formulation",
+                "\"spherical\" (eq. 22) is singular at a vertical launch or zero speed; use \
+                 \"cartesian\""
+                    .into(),
+            );
+        }
+        FlightOptions {
+            formulation: f.formulation,
+            rtol: self.check("flight.rtol", f.rtol, &r::RTOL),
+            atol_position_m: self.check(
+                "flight.atol_position_m",
+                f.atol_position_m,
+                &r::ATOL_POSITION_M,
+            ),
+            atol_velocity_m_s: self.check(
+                "flight.atol_velocity_m_s",
+                f.atol_velocity_m_s,
+                &r::ATOL_VELOCITY_M_S,
+            ),
+            atol_mass_kg: self.check("flight.atol_mass_kg", f.atol_mass_kg, &r::ATOL_MASS_KG),
+            aero_ceiling_m: 1e3
+                * self.check(
+                    "flight.aero_ceiling_km",
+                    f.aero_ceiling_km,
+                    &r::AERO_CEILING_KM,
+                ),
+            microgravity_altitude_m: 1e3
+                * self.check(
+                    "flight.microgravity_altitude_km",
+                    f.microgravity_altitude_km,
+                    &r::MICROGRAVITY_ALTITUDE_KM,
+                ),
+            max_time_s: self.check("flight.max_time_s", f.max_time_s, &r::MAX_TIME_S),
+            descent_attitude: f.descent_attitude,
+            // the recording: chosen per command (Mission::flight_options)
+            stop_at: StopAt::Impact,
+            sample_interval_s: None,
+        }
+    }
+
+    /// `[output]` (the directory defaults to `out/<slug of the name>`).
+    pub(super) fn output(&mut self, o: &OutputFile, name: &str) -> OutputSettings {
+        if o.directory.as_deref().is_some_and(|d| d.trim().is_empty()) {
+            self.problem("output.directory", "must not be empty".into());
+        }
+        OutputSettings {
+            directory: (o.directory.as_ref().map(PathBuf::from))
+                .unwrap_or_else(|| PathBuf::from("out").join(slug(name))),
+            log: o.log,
+            sample_rate_hz: self.check(
+                "output.sample_rate_hz",
+                o.sample_rate_hz,
+                &r::SAMPLE_RATE_HZ,
+            ),
+            plots: o.plots,
+        }
+    }
+}

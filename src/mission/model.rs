@@ -1,0 +1,193 @@
+//! A validated mission in SI units and radians, in the downstream crates' types where they
+//! exist (the launch, the guidance spec, the flight options, the aerodynamic configuration).
+
+use std::path::{Path, PathBuf};
+
+use aero::TableAxes;
+use dynamics::flight::{FlightOptions, Launch, StopAt};
+use guidance::GuidanceSpec;
+
+/// How the vehicle is defined.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VehicleSpec {
+    /// The paper's scaling laws; (l, d, m_U) come from the design grid or the command line.
+    Sized(sizing::Coefficients),
+    /// A real vehicle.
+    Explicit(ExplicitVehicle),
+}
+
+/// A real vehicle from the mission file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExplicitVehicle {
+    /// Its aerodynamic configuration (also used for the coast).
+    pub configuration: aero::Configuration,
+    /// Liftoff mass, kg.
+    pub liftoff_kg: f64,
+    /// Propellant, kg.
+    pub propellant_kg: f64,
+    /// Mass after burnout, kg.
+    pub coast_kg: f64,
+    /// Motor, as named by the file ([`super::Mission::resolve`] reads a thrust curve).
+    pub motor: MotorSpec,
+}
+
+/// The motor of an explicit vehicle as the mission names it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MotorSpec {
+    /// Constant thrust: complete as written.
+    Constant {
+        /// Thrust, N.
+        thrust_n: f64,
+        /// Burn time, s.
+        burn_time_s: f64,
+    },
+    /// A RASP `.eng` thrust curve, not read yet.
+    Curve {
+        /// The file (relative paths already joined to the mission's directory).
+        path: PathBuf,
+    },
+}
+
+/// Where the aerodynamic tables come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AeroSource {
+    /// srocket's semi-empirical prediction on the given axes.
+    Predicted,
+    /// An imported file (path resolved relative to the mission file), not read yet.
+    Imported {
+        /// The file.
+        path: PathBuf,
+        /// Its format.
+        format: aero::import::Format,
+        /// What the file does not carry.
+        options: aero::import::ImportOptions,
+    },
+}
+
+/// Which trajectories get an MCAP log.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LogSelection {
+    /// None.
+    None,
+    /// The optimum of every (payload, target).
+    Optima,
+    /// Every flown configuration.
+    All,
+}
+
+/// The design search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignSpace {
+    /// m_U values, kg.
+    pub payloads_kg: Vec<f64>,
+    /// Delta T_mg targets, s.
+    pub microgravity_targets_s: Vec<f64>,
+    /// The l grid, m.
+    pub lengths_m: Vec<f64>,
+    /// The d grid, m.
+    pub diameters_m: Vec<f64>,
+    /// l/d lower bound (eq. 30).
+    pub slenderness_min: f64,
+    /// l/d upper bound (eq. 30).
+    pub slenderness_max: f64,
+    /// Precision of the refined optimum in l, m.
+    pub length_tolerance_m: f64,
+    /// Precision of the refined optimum in d, m.
+    pub diameter_tolerance_m: f64,
+    /// Structural limit on Q alpha_tot, Pa deg.
+    pub max_q_alpha_total_pa_deg: f64,
+}
+
+impl DesignSpace {
+    /// No design search (explicit vehicles).
+    pub fn empty() -> Self {
+        Self {
+            payloads_kg: Vec::new(),
+            microgravity_targets_s: Vec::new(),
+            lengths_m: Vec::new(),
+            diameters_m: Vec::new(),
+            slenderness_min: 5.0,
+            slenderness_max: 20.0,
+            length_tolerance_m: 0.005,
+            diameter_tolerance_m: 0.0005,
+            max_q_alpha_total_pa_deg: 150_000.0,
+        }
+    }
+}
+
+/// Output settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputSettings {
+    /// Output directory.
+    pub directory: PathBuf,
+    /// Which trajectories get an MCAP log.
+    pub log: LogSelection,
+    /// Sample rate of logged trajectories, Hz.
+    pub sample_rate_hz: f64,
+    /// Write SVG plots.
+    pub plots: bool,
+}
+
+/// A validated mission in SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    /// The file it came from.
+    pub path: PathBuf,
+    /// Its text (attached to logs).
+    pub text: String,
+    /// Name.
+    pub name: String,
+    /// Launch conditions.
+    pub launch: Launch,
+    /// The vehicle.
+    pub vehicle: VehicleSpec,
+    /// The design search.
+    pub design: DesignSpace,
+    /// The guidance law (the guidance crate's spec, its defaults included).
+    pub guidance: GuidanceSpec,
+    /// Aerodynamic source.
+    pub aero_source: AeroSource,
+    /// Aerodynamic table axes (predicted tables).
+    pub aero_axes: TableAxes,
+    /// The flight physics: formulation, tolerances, ceilings, descent attitude.
+    ///
+    /// MERGE: this is the dynamics crate's `FlightModel` once `FlightOptions` is split; until
+    /// then its recording fields hold `StopAt::Impact` and no sampling, and every command picks
+    /// its own through [`Mission::flight_options`].
+    pub flight: FlightOptions,
+    /// Output settings.
+    pub output: OutputSettings,
+}
+
+impl Mission {
+    /// The directory the mission file is in (relative input paths are resolved from it).
+    pub fn base_dir(&self) -> &Path {
+        self.path.parent().unwrap_or(Path::new("."))
+    }
+
+    /// The mission's flight physics with a recording: where to stop and how often to sample.
+    pub fn flight_options(&self, stop_at: StopAt, sample_interval_s: Option<f64>) -> FlightOptions {
+        FlightOptions {
+            stop_at,
+            sample_interval_s,
+            ..self.flight.clone()
+        }
+    }
+}
+
+/// A file-name-safe version of a mission name.
+pub fn slug(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let s = s.trim_matches('_').to_string();
+    if s.is_empty() { "mission".into() } else { s }
+}

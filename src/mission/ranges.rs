@@ -1,0 +1,278 @@
+//! The allowed range of every number in a mission file, declared once as a constant.
+//!
+//! A check is one line: `v.check(key, value, &LATITUDE_DEG)` (see [`super::check`]). Ranges
+//! whose bounds depend on another value (a fin's root chord on the vehicle length) are built in
+//! place with [`Range::new`].
+
+use std::fmt;
+
+/// One end of an interval.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    /// The bound itself is allowed.
+    Closed(f64),
+    /// The bound itself is not allowed.
+    Open(f64),
+    /// No bound.
+    Unbounded,
+}
+
+/// An interval of allowed values, with the unit shown in messages.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Lower end.
+    pub lo: Bound,
+    /// Upper end.
+    pub hi: Bound,
+    /// Unit as printed (`"deg"`, `"m"`, empty for ratios).
+    pub unit: &'static str,
+}
+
+use Bound::{Closed, Open, Unbounded};
+
+impl Range {
+    /// Any interval.
+    pub const fn new(lo: Bound, hi: Bound, unit: &'static str) -> Self {
+        Self { lo, hi, unit }
+    }
+    /// `lo <= value <= hi`.
+    pub const fn closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(Closed(lo), Closed(hi), unit)
+    }
+    /// `lo < value <= hi`.
+    pub const fn open_closed(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(Open(lo), Closed(hi), unit)
+    }
+    /// `lo <= value < hi`.
+    pub const fn closed_open(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(Closed(lo), Open(hi), unit)
+    }
+    /// `lo < value < hi`.
+    pub const fn open(lo: f64, hi: f64, unit: &'static str) -> Self {
+        Self::new(Open(lo), Open(hi), unit)
+    }
+    /// `lo < value`.
+    pub const fn above(lo: f64, unit: &'static str) -> Self {
+        Self::new(Open(lo), Unbounded, unit)
+    }
+
+    /// Finite and inside the interval (NaN is not).
+    pub fn contains(&self, value: f64) -> bool {
+        let lo = match self.lo {
+            Closed(b) => value >= b,
+            Open(b) => value > b,
+            Unbounded => true,
+        };
+        let hi = match self.hi {
+            Closed(b) => value <= b,
+            Open(b) => value < b,
+            Unbounded => true,
+        };
+        value.is_finite() && lo && hi
+    }
+
+    /// `"<value> <unit> is out of range; allowed: <lo> <= value < <hi> <unit>"`.
+    pub fn refusal(&self, value: f64) -> String {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        format!(
+            "{}{unit} is out of range; allowed: {self}{unit}",
+            Short(value)
+        )
+    }
+}
+
+/// `lo <= value < hi`, without the unit.
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.lo {
+            Closed(b) => write!(f, "{} <= ", Short(b))?,
+            Open(b) => write!(f, "{} < ", Short(b))?,
+            Unbounded => {}
+        }
+        f.write_str("value")?;
+        match self.hi {
+            Closed(b) => write!(f, " <= {}", Short(b)),
+            Open(b) => write!(f, " < {}", Short(b)),
+            Unbounded => Ok(()),
+        }
+    }
+}
+
+/// A number as a reader wants it in a message: as written for ordinary magnitudes, in
+/// exponent form (`1e300`) when the plain form would run to more than 16 digits.
+#[derive(Debug, Clone, Copy)]
+pub struct Short(pub f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a.is_finite() && a != 0.0 && !(1e-6..1e16).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+// --- [launch] (paper Table 4) ---
+/// Site latitude; the spherical Earth's poles are excluded.
+pub const LATITUDE_DEG: Range = Range::closed(-89.0, 89.0, "deg");
+/// Site longitude, east.
+pub const LONGITUDE_DEG: Range = Range::closed(-180.0, 360.0, "deg");
+/// Launch altitude.
+pub const ALTITUDE_M: Range = Range::closed(0.0, 10_000.0, "m");
+/// Launch elevation gamma_R0.
+pub const ELEVATION_DEG: Range = Range::open_closed(0.0, 90.0, "deg");
+/// Launch azimuth from north.
+pub const AZIMUTH_DEG: Range = Range::closed_open(0.0, 360.0, "deg");
+/// Initial speed.
+pub const SPEED_M_S: Range = Range::closed(0.0, 1000.0, "m/s");
+
+// --- [guidance] ---
+/// Constant attitude: roll phi.
+pub const ROLL_DEG: Range = Range::open_closed(-180.0, 180.0, "deg");
+/// Constant attitude: pitch theta.
+pub const PITCH_DEG: Range = Range::open_closed(-90.0, 90.0, "deg");
+/// Constant attitude: yaw psi from north.
+pub const YAW_DEG: Range = Range::closed_open(0.0, 360.0, "deg");
+/// Sun pointing: cone half-angle eta.
+pub const ETA_DEG: Range = Range::open(0.0, 90.0, "deg");
+/// Sun pointing: body angle iota_s.
+pub const IOTA_S_DEG: Range = Range::open_closed(-180.0, 180.0, "deg");
+
+// --- [vehicle.sized] (paper section 2) ---
+/// C_ogive (eq. 1).
+pub const OGIVE_LENGTH_RATIO: Range = Range::open_closed(0.0, 0.6, "");
+/// C_m0 (eq. 6).
+pub const STAGE_DENSITY_KG_M3: Range = Range::open_closed(0.0, 5000.0, "kg/m^3");
+/// eps (eq. 8).
+pub const STRUCTURAL_COEFFICIENT: Range = Range::open(0.0, 1.0, "");
+/// n0 (eq. 10): above 1 to lift off.
+pub const LIFTOFF_THRUST_TO_WEIGHT: Range = Range::open_closed(1.0, 50.0, "");
+/// Isp (eq. 11).
+pub const SPECIFIC_IMPULSE_S: Range = Range::closed(50.0, 1000.0, "s");
+/// Each auxiliary mass (Table 2).
+pub const AUXILIARY_MASS_KG: Range = Range::closed(0.0, 10_000.0, "kg");
+/// A_C/A_P and A_T/A_P (eq. 3).
+pub const FIN_AREA_RATIO: Range = Range::closed(0.0, 0.5, "");
+/// The 0.4 m of eq. (5).
+pub const CANARD_OFFSET_M: Range = Range::closed(0.0, 10.0, "m");
+/// Tip chord / root chord.
+pub const TAPER_RATIO: Range = Range::closed(0.0, 1.0, "");
+/// Fin trailing-edge sweep.
+pub const TE_SWEEP_DEG: Range = Range::open(-60.0, 60.0, "deg");
+/// Fin thickness / chord (the aerodynamic prediction's limit).
+pub const FIN_THICKNESS_RATIO: Range =
+    Range::open_closed(0.0, aero::geometry::MAX_FIN_THICKNESS_RATIO, "");
+/// Parabolic-series K.
+pub const NOSE_K: Range = Range::closed(0.0, 1.0, "");
+/// Power-series n.
+pub const NOSE_N: Range = Range::open_closed(0.0, 1.0, "");
+/// Haack C.
+pub const NOSE_C: Range = Range::closed(0.0, 2.0 / 3.0, "");
+/// Fin panels in a set: 0, or 2 to 8 (checked apart, not an interval).
+pub const FIN_COUNT: std::ops::RangeInclusive<u32> = 2..=8;
+
+// --- [vehicle.explicit] ---
+/// Body diameter.
+pub const BODY_DIAMETER_M: Range = Range::open_closed(0.0, 20.0, "m");
+/// Cylinder length.
+pub const BODY_LENGTH_M: Range = Range::closed(0.0, 200.0, "m");
+/// Nose or boattail length.
+pub const NOSE_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");
+/// Boattail length.
+pub const BOATTAIL_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");
+/// Exposed span of one fin panel.
+pub const FIN_SPAN_M: Range = Range::open_closed(0.0, 20.0, "m");
+/// Fin leading-edge sweep.
+pub const LE_SWEEP_DEG: Range = Range::open(-80.0, 80.0, "deg");
+/// Liftoff mass.
+pub const LIFTOFF_KG: Range = Range::open_closed(0.0, 1e7, "kg");
+/// Constant thrust.
+pub const THRUST_N: Range = Range::open_closed(0.0, 1e8, "N");
+/// Burn time.
+pub const BURN_TIME_S: Range = Range::open_closed(0.0, 1000.0, "s");
+
+// --- [design] ---
+/// Each payload m_U.
+pub const PAYLOAD_KG: Range = Range::closed(0.0, 1e5, "kg");
+/// Each microgravity target Delta T_mg.
+pub const MICROGRAVITY_TARGET_S: Range = Range::open_closed(0.0, 7200.0, "s");
+/// l/d lower bound (eq. 30); the upper one must exceed it and stay <= 100.
+pub const SLENDERNESS_MIN: Range = Range::new(Closed(1.0), Unbounded, "");
+/// Upper end of the l/d upper bound.
+pub const SLENDERNESS_MAX_LIMIT: f64 = 100.0;
+/// Refinement precision in l.
+pub const LENGTH_TOLERANCE_M: Range = Range::open_closed(0.0, 0.5, "m");
+/// Refinement precision in d.
+pub const DIAMETER_TOLERANCE_M: Range = Range::open_closed(0.0, 0.05, "m");
+/// Structural limit on Q alpha_tot.
+pub const MAX_Q_ALPHA_TOTAL_PA_DEG: Range = Range::above(0.0, "Pa deg");
+/// Most values in one grid axis.
+pub const MAX_GRID_VALUES: usize = 2000;
+
+// --- [aero] ---
+/// Mach axis.
+pub const MACH: Range = Range::open_closed(0.0, 30.0, "");
+/// Reynolds axis.
+pub const REYNOLDS: Range = Range::open_closed(0.0, 1e11, "");
+/// Incidence axes (from 0: negative angles come from symmetry).
+pub const INCIDENCE_DEG: Range = Range::closed(0.0, 30.0, "deg");
+/// Imported reference area.
+pub const REFERENCE_AREA_M2: Range = Range::open_closed(0.0, 1e3, "m^2");
+/// Imported Reynolds length.
+pub const REFERENCE_LENGTH_M: Range = Range::open_closed(0.0, 500.0, "m");
+/// DATCOM length unit.
+pub const DATCOM_LENGTH_UNIT_M: Range = Range::open_closed(0.0, 10.0, "m");
+
+// --- [flight] ---
+/// Relative tolerance.
+pub const RTOL: Range = Range::closed(1e-14, 1e-2, "");
+/// Position tolerance.
+pub const ATOL_POSITION_M: Range = Range::open_closed(0.0, 1e3, "m");
+/// Velocity tolerance.
+pub const ATOL_VELOCITY_M_S: Range = Range::open_closed(0.0, 10.0, "m/s");
+/// Mass tolerance.
+pub const ATOL_MASS_KG: Range = Range::open_closed(0.0, 10.0, "kg");
+/// Aerodynamic ceiling.
+pub const AERO_CEILING_KM: Range = Range::open_closed(0.0, 1000.0, "km");
+/// Microgravity altitude.
+pub const MICROGRAVITY_ALTITUDE_KM: Range = Range::open_closed(0.0, 2000.0, "km");
+/// Longest flight.
+pub const MAX_TIME_S: Range = Range::open_closed(0.0, 86_400.0, "s");
+
+// --- [output] ---
+/// Log sample rate.
+pub const SAMPLE_RATE_HZ: Range = Range::open_closed(0.0, 1000.0, "Hz");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refusals_name_value_range_and_unit() {
+        assert_eq!(
+            SPECIFIC_IMPULSE_S.refusal(4000.0),
+            "4000 s is out of range; allowed: 50 <= value <= 1000 s"
+        );
+        assert_eq!(
+            ELEVATION_DEG.refusal(120.0),
+            "120 deg is out of range; allowed: 0 < value <= 90 deg"
+        );
+        assert!(!LATITUDE_DEG.contains(f64::NAN));
+        assert!(AZIMUTH_DEG.contains(0.0) && !AZIMUTH_DEG.contains(360.0));
+    }
+
+    #[test]
+    fn huge_and_tiny_values_are_short() {
+        assert_eq!(Short(1e300).to_string(), "1e300");
+        assert_eq!(Short(-2.5e-9).to_string(), "-2.5e-9");
+        assert_eq!(Short(150000.0).to_string(), "150000");
+        assert_eq!(Short(0.045).to_string(), "0.045");
+        assert_eq!(RTOL.to_string(), "1e-14 <= value <= 0.01");
+    }
+}

@@ -1,0 +1,292 @@
+//! `[vehicle.sized]` and `[vehicle.explicit]`: the paper's sizing coefficients, or a real
+//! vehicle's aerodynamic configuration, masses and motor.
+
+use std::path::Path;
+
+use aero::NoseShape;
+
+use super::check::Validator;
+use super::file::{ExplicitFile, ExplicitFinsFile, MotorFile, SizedFile};
+use super::model::{ExplicitVehicle, MotorSpec};
+use super::ranges::{self as r, Bound, Range};
+
+use Bound::{Closed, Open};
+
+impl Validator<'_> {
+    /// A nose shape's parameter in range.
+    fn nose_shape(&mut self, key: &str, shape: NoseShape) -> NoseShape {
+        let mut param =
+            |name: &str, v: f64, range: &Range| self.check(&format!("{key}.{name}"), v, range);
+        match shape {
+            NoseShape::Parabolic { k } => NoseShape::Parabolic {
+                k: param("k", k, &r::NOSE_K),
+            },
+            NoseShape::Power { n } => NoseShape::Power {
+                n: param("n", n, &r::NOSE_N),
+            },
+            NoseShape::Haack { c } => NoseShape::Haack {
+                c: param("c", c, &r::NOSE_C),
+            },
+            s @ (NoseShape::TangentOgive | NoseShape::Cone | NoseShape::Ellipsoid) => s,
+        }
+    }
+
+    /// `[vehicle.sized]`.
+    pub(super) fn sized(&mut self, s: &SizedFile) -> sizing::Coefficients {
+        let key = |name: &str| format!("vehicle.sized.{name}");
+        let aux = &s.auxiliary_mass;
+        let te_sweep_deg = self.check(
+            &key("fin_trailing_edge_sweep_deg"),
+            s.fin_trailing_edge_sweep_deg,
+            &r::TE_SWEEP_DEG,
+        );
+        sizing::Coefficients {
+            ogive_length_ratio: self.check(
+                &key("ogive_length_ratio"),
+                s.ogive_length_ratio,
+                &r::OGIVE_LENGTH_RATIO,
+            ),
+            stage_density_kg_m3: self.check(
+                &key("stage_density_kg_m3"),
+                s.stage_density_kg_m3,
+                &r::STAGE_DENSITY_KG_M3,
+            ),
+            structural_coefficient: self.check(
+                &key("structural_coefficient"),
+                s.structural_coefficient,
+                &r::STRUCTURAL_COEFFICIENT,
+            ),
+            liftoff_thrust_to_weight: self.check(
+                &key("liftoff_thrust_to_weight"),
+                s.liftoff_thrust_to_weight,
+                &r::LIFTOFF_THRUST_TO_WEIGHT,
+            ),
+            specific_impulse_s: self.check(
+                &key("specific_impulse_s"),
+                s.specific_impulse_s,
+                &r::SPECIFIC_IMPULSE_S,
+            ),
+            auxiliary_mass: sizing::AuxiliaryMass {
+                parachute_kg: self.check(
+                    &key("auxiliary_mass.parachute_kg"),
+                    aux.parachute_kg,
+                    &r::AUXILIARY_MASS_KG,
+                ),
+                heat_shield_kg: self.check(
+                    &key("auxiliary_mass.heat_shield_kg"),
+                    aux.heat_shield_kg,
+                    &r::AUXILIARY_MASS_KG,
+                ),
+                metal_case_kg: self.check(
+                    &key("auxiliary_mass.metal_case_kg"),
+                    aux.metal_case_kg,
+                    &r::AUXILIARY_MASS_KG,
+                ),
+            },
+            canard_area_ratio: self.check(
+                &key("canard_area_ratio"),
+                s.canard_area_ratio,
+                &r::FIN_AREA_RATIO,
+            ),
+            tail_area_ratio: self.check(
+                &key("tail_area_ratio"),
+                s.tail_area_ratio,
+                &r::FIN_AREA_RATIO,
+            ),
+            canard_offset_m: self.check(
+                &key("canard_offset_m"),
+                s.canard_offset_m,
+                &r::CANARD_OFFSET_M,
+            ),
+            canard_count: self.count(&key("canard_count"), s.canard_count),
+            tail_count: self.count(&key("tail_count"), s.tail_count),
+            canard_planform: sizing::Planform {
+                taper_ratio: self.check(
+                    &key("canard_taper_ratio"),
+                    s.canard_taper_ratio,
+                    &r::TAPER_RATIO,
+                ),
+                te_sweep_rad: te_sweep_deg.to_radians(),
+            },
+            tail_planform: sizing::Planform {
+                taper_ratio: self.check(
+                    &key("tail_taper_ratio"),
+                    s.tail_taper_ratio,
+                    &r::TAPER_RATIO,
+                ),
+                te_sweep_rad: te_sweep_deg.to_radians(),
+            },
+            nose_shape: self.nose_shape(&key("nose"), s.nose),
+            fin_profile: s.fin_profile,
+            fin_thickness_ratio: self.check(
+                &key("fin_thickness_ratio"),
+                s.fin_thickness_ratio,
+                &r::FIN_THICKNESS_RATIO,
+            ),
+        }
+    }
+
+    /// `[vehicle.explicit]`; a thrust curve is named, not read (see [`super::resolve`]).
+    pub(super) fn explicit(&mut self, base_dir: &Path, e: &ExplicitFile) -> ExplicitVehicle {
+        let k = "vehicle.explicit";
+        let d = self.check(
+            &format!("{k}.body.diameter_m"),
+            e.body.diameter_m,
+            &r::BODY_DIAMETER_M,
+        );
+        let body_len = self.check(
+            &format!("{k}.body.length_m"),
+            e.body.length_m,
+            &r::BODY_LENGTH_M,
+        );
+        let nose_len = self.check(
+            &format!("{k}.nose.length_m"),
+            e.nose.length_m,
+            &r::NOSE_LENGTH_M,
+        );
+        let shape = self.nose_shape(&format!("{k}.nose"), e.nose.shape);
+        let boattail = e.boattail.as_ref().map(|b| aero::Boattail {
+            length_m: self.check(
+                &format!("{k}.boattail.length_m"),
+                b.length_m,
+                &r::BOATTAIL_LENGTH_M,
+            ),
+            aft_diameter_m: self.check(
+                &format!("{k}.boattail.aft_diameter_m"),
+                b.aft_diameter_m,
+                &Range::new(Open(0.0), Closed(d), "m"),
+            ),
+        });
+        let total = nose_len + body_len + boattail.map_or(0.0, |b| b.length_m);
+        let fin_sets = (e.fins.iter().enumerate())
+            .map(|(i, fin)| self.fin_set(&format!("{k}.fins[{i}]"), fin, total))
+            .collect();
+        let m = &e.mass;
+        let liftoff = self.check(
+            &format!("{k}.mass.liftoff_kg"),
+            m.liftoff_kg,
+            &r::LIFTOFF_KG,
+        );
+        let prop = self.check(
+            &format!("{k}.mass.propellant_kg"),
+            m.propellant_kg,
+            &Range::open(0.0, liftoff, "kg"),
+        );
+        let coast = self.check(
+            &format!("{k}.mass.coast_kg"),
+            m.coast_kg,
+            &Range::open_closed(0.0, liftoff - prop, "kg"),
+        );
+        let motor = match &e.motor {
+            MotorFile::Constant {
+                thrust_n,
+                burn_time_s,
+            } => MotorSpec::Constant {
+                thrust_n: self.check(&format!("{k}.motor.thrust_n"), *thrust_n, &r::THRUST_N),
+                burn_time_s: self.check(
+                    &format!("{k}.motor.burn_time_s"),
+                    *burn_time_s,
+                    &r::BURN_TIME_S,
+                ),
+            },
+            MotorFile::Curve { file } => MotorSpec::Curve {
+                path: base_dir.join(file),
+            },
+        };
+        ExplicitVehicle {
+            configuration: aero::Configuration {
+                nose: aero::Nose {
+                    shape,
+                    length_m: nose_len,
+                    base_diameter_m: d,
+                },
+                body: aero::Body {
+                    diameter_m: d,
+                    length_m: body_len,
+                },
+                boattail,
+                fin_sets,
+            },
+            liftoff_kg: liftoff,
+            propellant_kg: prop,
+            coast_kg: coast,
+            motor,
+        }
+    }
+
+    /// One `[[vehicle.explicit.fins]]` on a body of `total_m`.
+    fn fin_set(&mut self, fk: &str, fin: &ExplicitFinsFile, total_m: f64) -> aero::FinSet {
+        let key = |name: &str| format!("{fk}.{name}");
+        let root = self.check(
+            &key("root_chord_m"),
+            fin.root_chord_m,
+            &Range::open_closed(0.0, total_m, "m"),
+        );
+        aero::FinSet {
+            count: self.count(&key("count"), fin.count),
+            root_chord_m: root,
+            tip_chord_m: self.check(
+                &key("tip_chord_m"),
+                fin.tip_chord_m,
+                &Range::closed(0.0, root.max(0.0), "m"),
+            ),
+            span_m: self.check(&key("span_m"), fin.span_m, &r::FIN_SPAN_M),
+            le_sweep_rad: self
+                .check(&key("le_sweep_deg"), fin.le_sweep_deg, &r::LE_SWEEP_DEG)
+                .to_radians(),
+            le_position_m: self.check(
+                &key("le_position_m"),
+                fin.le_position_m,
+                &Range::closed(0.0, (total_m - root).max(0.0), "m"),
+            ),
+            thickness: self.fin_thickness(fk, fin),
+            profile: fin.profile,
+        }
+    }
+
+    /// A fin's thickness: exactly one of `thickness_ratio` (t/c) and `thickness_m` (a plate of
+    /// constant thickness, whose t/c is largest at the tip chord).
+    fn fin_thickness(&mut self, fk: &str, fin: &ExplicitFinsFile) -> aero::FinThickness {
+        let max_ratio = aero::geometry::MAX_FIN_THICKNESS_RATIO;
+        let ratio_key = format!("{fk}.thickness_ratio");
+        let plate_key = format!("{fk}.thickness_m");
+        match (fin.thickness_ratio, fin.thickness_m) {
+            (Some(ratio), None) => {
+                aero::FinThickness::Ratio(self.check(&ratio_key, ratio, &r::FIN_THICKNESS_RATIO))
+            }
+            (None, Some(t)) if fin.tip_chord_m > 0.0 => aero::FinThickness::Constant(self.check(
+                &plate_key,
+                t,
+                &Range::open_closed(0.0, max_ratio * fin.tip_chord_m, "m"),
+            )),
+            (None, Some(t)) => {
+                self.problem(
+                    &plate_key,
+                    format!(
+                        "a constant thickness ({t} m) needs a positive tip chord (tip_chord_m \
+                         is {}; t/c <= {max_ratio} is allowed at the tip); give thickness_ratio \
+                         instead",
+                        fin.tip_chord_m
+                    ),
+                );
+                aero::FinThickness::Constant(t)
+            }
+            (Some(_), Some(_)) => {
+                self.problem(
+                    &plate_key,
+                    "give either thickness_ratio (t/c) or thickness_m (constant), not both".into(),
+                );
+                aero::FinThickness::Ratio(max_ratio)
+            }
+            (None, None) => {
+                self.problem(
+                    &ratio_key,
+                    "needs thickness_ratio (t/c at every station) or thickness_m (a plate of \
+                     constant thickness)"
+                        .into(),
+                );
+                aero::FinThickness::Ratio(max_ratio)
+            }
+        }
+    }
+}

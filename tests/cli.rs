@@ -185,6 +185,30 @@ fn a_toml_syntax_error_or_unknown_key_is_bad_input_with_a_position() {
     assert!(r.stderr.contains("no_such_mission.toml"), "{}", r.stderr);
 }
 
+/// `srocket check` also reads the files a mission names: a thrust curve that is not there is bad
+/// input, reported at the mission key that names it (file, line, key) with the curve's path.
+#[test]
+fn check_reads_the_thrust_curve_a_mission_names() {
+    let tmp = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(mission("demo_explicit.toml")).unwrap();
+    let line_no = text.lines().position(|l| l.starts_with("file = ")).unwrap() + 1;
+    let bad = tmp.path().join("no_motor.toml");
+    std::fs::write(&bad, text.replace("motors/srocket_demo_m.eng", "gone.eng")).unwrap();
+    let r = srocket(
+        tmp.path(),
+        &[std::ffi::OsStr::new("check"), bad.as_os_str()],
+    );
+    r.expect_code(2, "check with a missing thrust curve");
+    let place = format!("{}:{line_no}:", bad.display());
+    for needle in [place.as_str(), "`vehicle.explicit.motor.file`", "gone.eng"] {
+        assert!(
+            r.stderr.contains(needle),
+            "stderr lacks `{needle}`:\n{}",
+            r.stderr
+        );
+    }
+}
+
 /// The sections of `srocket size`'s table: header line -> its quantity lines.
 fn sections(table: &str) -> Vec<(String, Vec<String>)> {
     let mut out: Vec<(String, Vec<String>)> = Vec::new();

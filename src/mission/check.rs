@@ -2,7 +2,7 @@
 //! in the text, and validation goes on, so a file's problems are all reported at once.
 
 use super::error::Problem;
-use super::ranges::{Bound, Range};
+use super::ranges::{Bound, Range, Short};
 use super::span;
 
 /// Collects problems while a [`super::file::MissionFile`] becomes a [`super::Mission`].
@@ -78,9 +78,9 @@ impl<'t> Validator<'t> {
                 key,
                 format!(
                     "must increase strictly; value {} at index {} follows {}",
-                    values[i + 1],
+                    Short(values[i + 1]),
                     i + 1,
-                    values[i]
+                    Short(values[i])
                 ),
             );
         }
@@ -89,7 +89,7 @@ impl<'t> Validator<'t> {
                 key,
                 format!(
                     "must start at 0 (negative angles come from symmetry), not {}",
-                    values[0]
+                    Short(values[0])
                 ),
             );
         }
@@ -118,7 +118,10 @@ impl<'t> Validator<'t> {
         if n > most {
             self.problem(
                 &format!("{key}.step"),
-                format!("{step} gives {n} grid values; allowed: at most {most}"),
+                format!(
+                    "{} gives {n} grid values; allowed: at most {most}",
+                    Short(step)
+                ),
             );
             return Vec::new();
         }

@@ -2,13 +2,13 @@
 //! separate step that reads the files a mission names.
 //!
 //! 1. [`file::MissionFile`]: serde types with `deny_unknown_fields` and a serde enum for every
-//!    choice, read one section at a time ([`read`]) so that a typo in a physics input fails
+//!    choice, read one section at a time (`read.rs`) so that a typo in a physics input fails
 //!    instead of falling back to a default, and every section's problems are reported.
 //! 2. [`Mission`]: validated, in SI units and radians, in the downstream crates' types
 //!    (`dynamics::flight::Launch`, `guidance::GuidanceSpec`, `dynamics::flight::FlightOptions`,
 //!    `aero::Configuration`, `aero::import::Format`). [`Mission::from_toml`] is pure (text in,
 //!    mission out) and reports every problem it finds, each with the file, line and column, the
-//!    key path, the bad value and the allowed range ([`ranges`]).
+//!    key path, the bad value and the allowed range (declared in [`ranges`]).
 //! 3. [`Mission::resolve`] reads the files the mission names (a `.eng` thrust curve, an
 //!    imported aerodynamic table), reporting failures at the key that names them.
 

@@ -1,6 +1,6 @@
 //! The allowed range of every number in a mission file, declared once as a constant.
 //!
-//! A check is one line: `v.check(key, value, &LATITUDE_DEG)` (see [`super::check`]). Ranges
+//! A check is one line: `v.check(key, value, &LATITUDE_DEG)` (in `check.rs`). Ranges
 //! whose bounds depend on another value (a fin's root chord on the vehicle length) are built in
 //! place with [`Range::new`].
 
@@ -182,7 +182,7 @@ pub const FIN_COUNT: std::ops::RangeInclusive<u32> = 2..=8;
 pub const BODY_DIAMETER_M: Range = Range::open_closed(0.0, 20.0, "m");
 /// Cylinder length.
 pub const BODY_LENGTH_M: Range = Range::closed(0.0, 200.0, "m");
-/// Nose or boattail length.
+/// Nose length.
 pub const NOSE_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");
 /// Boattail length.
 pub const BOATTAIL_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");

@@ -8,7 +8,7 @@ use aero::NoseShape;
 use super::check::Validator;
 use super::file::{ExplicitFile, ExplicitFinsFile, MotorFile, SizedFile};
 use super::model::{ExplicitVehicle, MotorSpec};
-use super::ranges::{self as r, Bound, Range};
+use super::ranges::{self as r, Bound, Range, Short};
 
 use Bound::{Closed, Open};
 
@@ -263,10 +263,11 @@ impl Validator<'_> {
                 self.problem(
                     &plate_key,
                     format!(
-                        "a constant thickness ({t} m) needs a positive tip chord (tip_chord_m \
+                        "a constant thickness ({} m) needs a positive tip chord (tip_chord_m \
                          is {}; t/c <= {max_ratio} is allowed at the tip); give thickness_ratio \
                          instead",
-                        fin.tip_chord_m
+                        Short(t),
+                        Short(fin.tip_chord_m)
                     ),
                 );
                 aero::FinThickness::Constant(t)

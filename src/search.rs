@@ -12,7 +12,8 @@ pub use design::{
     ActiveConstraint, Evaluation, Evaluator, GridPoint, NoOptimum, Optimum, Outcome, Tables,
 };
 
-use crate::mission::{AeroSource, Mission, VehicleSpec};
+use crate::mission::{Mission, VehicleSpec};
+use dynamics::flight::Motor;
 
 /// A mission with its design problem built once (guidance law, imported table, coefficients).
 #[derive(Debug)]
@@ -21,6 +22,8 @@ pub struct SearchContext {
     pub mission: Mission,
     /// The design problem.
     pub problem: DesignProblem,
+    /// The explicit vehicle's motor (read from its file once).
+    pub motor: Option<Motor>,
 }
 
 /// A vehicle ready to fly, with its sizing (sized vehicles).
@@ -38,20 +41,7 @@ pub fn flight_options(
     stop_at: StopAt,
     sample_interval_s: Option<f64>,
 ) -> FlightOptions {
-    let f = &mission.flight;
-    FlightOptions {
-        formulation: f.formulation,
-        rtol: f.rtol,
-        atol_position_m: f.atol_position_m,
-        atol_velocity_m_s: f.atol_velocity_m_s,
-        atol_mass_kg: f.atol_mass_kg,
-        aero_ceiling_m: f.aero_ceiling_m,
-        microgravity_altitude_m: f.microgravity_altitude_m,
-        max_time_s: f.max_time_s,
-        stop_at,
-        sample_interval_s,
-        descent_attitude: f.descent_attitude,
-    }
+    mission.flight_options(stop_at, sample_interval_s)
 }
 
 impl SearchContext {
@@ -63,20 +53,17 @@ impl SearchContext {
                 sizing::Coefficients::paper(crate::commands::CALIBRATED_ISP_S)
             }
         };
-        let aero = match &mission.aero_source {
-            AeroSource::Predicted => DesignAero::Predicted(mission.aero_axes.clone()),
-            AeroSource::Imported {
-                path,
-                format,
-                options,
-            } => DesignAero::Imported(Arc::new(crate::commands::import_table(
-                path, *format, options,
-            )?)),
+        let resolved = mission
+            .resolve()
+            .map_err(crate::commands::BadInput::from_error)?;
+        let aero = match resolved.imported {
+            Some(table) => DesignAero::Imported(table),
+            None => DesignAero::Predicted(mission.aero_axes.clone()),
         };
         let scenario = Scenario::new(
             Earth::SPHERICAL,
             mission.launch,
-            &crate::guidance_glue::spec(&mission.guidance, &mission.launch)?,
+            &mission.guidance,
             flight_options(&mission, StopAt::Impact, None),
         )?;
         let d = &mission.design;
@@ -98,6 +85,7 @@ impl SearchContext {
                 space,
                 aero,
             },
+            motor: resolved.motor,
             mission,
         })
     }
@@ -176,7 +164,7 @@ impl SearchContext {
                 Ok(Prepared {
                     vehicle: Vehicle {
                         liftoff_mass_kg: e.liftoff_kg,
-                        motor: e.motor.clone(),
+                        motor: self.motor.clone().expect("resolved with the mission"),
                         coast_mass_kg: e.coast_kg,
                         aero_powered: table.clone(),
                         aero_coast: table,

@@ -4,7 +4,7 @@
 use std::hint::black_box;
 
 use aero::predict::FlightCondition;
-use aero::{AeroTable, Configuration, TableAxes, WindCoefficients};
+use aero::{AeroTable, Configuration, SurfaceLawNoseDrag, TableAxes, WindCoefficients};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// A smooth synthetic field with a transonic drag peak (the same shape the table tests use).
@@ -60,9 +60,14 @@ fn lookup(c: &mut Criterion) {
     c.bench_function("aero_table/predict_paper_config", |b| {
         let config = paper_config();
         let axes = TableAxes::paper_default();
-        b.iter(|| AeroTable::predict(black_box(&config), &axes).unwrap())
+        b.iter(|| AeroTable::predict(black_box(&config), &axes, &SurfaceLawNoseDrag).unwrap())
     });
-    let predicted = AeroTable::predict(&paper_config(), &TableAxes::paper_default()).unwrap();
+    let predicted = AeroTable::predict(
+        &paper_config(),
+        &TableAxes::paper_default(),
+        &SurfaceLawNoseDrag,
+    )
+    .unwrap();
     c.bench_function("aero_table/lookup_interior_predicted", |b| {
         b.iter(|| {
             predicted.lookup(
@@ -87,7 +92,7 @@ fn lookup(c: &mut Criterion) {
 /// grid), what a new blunt-tipped nose costs per fineness node and Mach node.
 fn euler_nose(c: &mut Criterion) {
     use aero::geometry::NoseShape;
-    use aero::predict::euler::{EulerOptions, nose_wave_drag};
+    use euler::{EulerOptions, nose_wave_drag};
     let shape = NoseShape::Haack { c: 0.0 };
     let profile = |xi: f64| shape.radius_ratio(xi, 6.0);
     let mut group = c.benchmark_group("aero_euler");

@@ -55,6 +55,11 @@ pub fn nose_flow_cache_dir() -> Option<std::path::PathBuf> {
     }
 }
 
+/// The command's Euler nose-flow source: its nodes kept in [`nose_flow_cache_dir`].
+fn nose_flow() -> std::sync::Arc<aero::EulerNoseDrag> {
+    crate::nose_flow_store::euler_nose_drag(nose_flow_cache_dir())
+}
+
 fn bad(err: impl Into<anyhow::Error>) -> anyhow::Error {
     BadInput(err.into()).into()
 }
@@ -154,7 +159,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
             out_dir.display()
         )));
     }
-    let ctx = crate::search::SearchContext::new(mission)?;
+    let ctx = crate::search::SearchContext::new(mission)?.with_nose_flow(nose_flow());
     let (grid, mut result) = crate::run::search(&ctx, args.quiet)?;
     let t_out = std::time::Instant::now();
     let staging = crate::run::Staging::begin(&ctx.mission.output.directory)?;
@@ -203,7 +208,7 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         };
     }
     let started = std::time::Instant::now();
-    let ctx = crate::search::SearchContext::new(mission)?;
+    let ctx = crate::search::SearchContext::new(mission)?.with_nose_flow(nose_flow());
     let prepared = ctx.prepare_cli(args.length, args.diameter, args.payload)?;
     let stop = if args.microgravity_end {
         StopAt::MicrogravityEnd
@@ -280,7 +285,7 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
 /// `srocket aero`.
 pub fn aero(args: &AeroArgs) -> Result<()> {
     let mission = load_mission(&args.mission)?;
-    let ctx = crate::search::SearchContext::new(mission)?;
+    let ctx = crate::search::SearchContext::new(mission)?.with_nose_flow(nose_flow());
     let (table, what, predicted) = match &ctx.mission.vehicle {
         VehicleSpec::Sized(_) => {
             let (Some(l), Some(d)) = (args.length, args.diameter) else {
@@ -312,8 +317,12 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
                 Some(t) => (t.clone(), None),
                 None => (
                     std::sync::Arc::new(
-                        aero::AeroTable::predict(&e.configuration, &ctx.mission.aero_axes)
-                            .map_err(bad)?,
+                        aero::AeroTable::predict(
+                            &e.configuration,
+                            &ctx.mission.aero_axes,
+                            &*ctx.nose_flow,
+                        )
+                        .map_err(bad)?,
                     ),
                     Some(e.configuration.clone()),
                 ),
@@ -330,7 +339,7 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
     match &predicted {
         // built (and its nose flow solved) once already for the table: this is cheap
         Some(config) => {
-            let methods = aero::predict::Predictor::new(config)?.methods();
+            let methods = aero::predict::Predictor::new(config, &*ctx.nose_flow)?.methods();
             writeln!(out, "  methods: {methods}")?;
             crate::report::write_configuration(&mut out, config)?;
         }

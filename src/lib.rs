@@ -8,6 +8,7 @@ pub mod commands;
 pub mod eng;
 pub mod guidance_glue;
 pub mod mission;
+pub mod nose_flow_store;
 pub mod outputs;
 pub mod report;
 pub mod run;

@@ -8,7 +8,6 @@ use srocket::commands;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    aero::predict::set_nose_flow_cache(commands::nose_flow_cache_dir());
     let result = match cli.command {
         Command::Run(args) => commands::run(&args),
         Command::Fly(args) => commands::fly(&args),

@@ -228,10 +228,12 @@ fn prepare_nose_flow(ctx: &SearchContext, quiet: bool) -> Result<()> {
         })
         .collect();
     let bar = progress_bar(0, quiet, "nose");
-    let prepared = aero::predict::prepare_nose_flow(c.nose_shape, &fineness, &|done, total| {
-        bar.set_length(total as u64);
-        bar.set_position(done as u64);
-    });
+    let prepared = ctx
+        .nose_flow
+        .prepare(c.nose_shape, &fineness, &|done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        });
     bar.finish_and_clear();
     if let Err(e) = prepared {
         // not fatal: the configurations that need the failed node fail in the sweep and are

@@ -39,6 +39,8 @@ pub struct SearchContext {
     pub earth: Earth,
     /// An imported table, shared by every configuration.
     pub imported: Option<Arc<AeroTable>>,
+    /// The supersonic wave drag of blunt-tipped noses, shared by every configuration.
+    pub nose_flow: Arc<aero::EulerNoseDrag>,
     /// Flights flown so far (for progress and reports).
     pub flights: AtomicUsize,
 }
@@ -153,8 +155,16 @@ impl SearchContext {
             atmosphere: Us76::new(),
             earth: Earth::SPHERICAL,
             imported,
+            nose_flow: Arc::new(aero::EulerNoseDrag::new()),
             flights: AtomicUsize::new(0),
         })
+    }
+
+    /// The same context with `nose_flow` as the source of the nose wave drag (the command
+    /// passes one that keeps its nodes on disk; [`Self::new`] keeps them in memory).
+    pub fn with_nose_flow(mut self, nose_flow: Arc<aero::EulerNoseDrag>) -> Self {
+        self.nose_flow = nose_flow;
+        self
     }
 
     /// Tables for a sized (l, d).
@@ -175,12 +185,14 @@ impl SearchContext {
             &self.coefficients,
         )?;
         let axes = &self.mission.aero_axes;
-        let vehicle = AeroTable::predict(&sized.vehicle, axes).with_context(|| {
-            format!("aerodynamic table of l = {length_m} m, d = {diameter_m} m")
-        })?;
-        let ogive = AeroTable::predict(&sized.ogive, axes).with_context(|| {
-            format!("ogive aerodynamic table of l = {length_m} m, d = {diameter_m} m")
-        })?;
+        let vehicle =
+            AeroTable::predict(&sized.vehicle, axes, &*self.nose_flow).with_context(|| {
+                format!("aerodynamic table of l = {length_m} m, d = {diameter_m} m")
+            })?;
+        let ogive =
+            AeroTable::predict(&sized.ogive, axes, &*self.nose_flow).with_context(|| {
+                format!("ogive aerodynamic table of l = {length_m} m, d = {diameter_m} m")
+            })?;
         Ok(Tables {
             vehicle: Arc::new(vehicle),
             ogive: Arc::new(ogive),
@@ -245,6 +257,7 @@ impl SearchContext {
                     None => Arc::new(AeroTable::predict(
                         &e.configuration,
                         &self.mission.aero_axes,
+                        &*self.nose_flow,
                     )?),
                 };
                 Ok(Prepared {

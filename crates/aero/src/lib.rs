@@ -11,7 +11,8 @@
 //!
 //! ```
 //! use aero::{
-//!     AeroTable, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape, TableAxes,
+//!     AeroTable, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape,
+//!     SurfaceLawNoseDrag, TableAxes,
 //! };
 //!
 //! // A 5 m, 0.3 m rocket with a tangent-parabola nose and four tail fins.
@@ -30,7 +31,9 @@
 //!         profile: FinProfile::DoubleWedge,
 //!     }],
 //! };
-//! let table = AeroTable::predict(&config, &TableAxes::paper_default()).unwrap();
+//! // A pointed tip: the surface-pressure law is the nose wave drag with any source.
+//! let table =
+//!     AeroTable::predict(&config, &TableAxes::paper_default(), &SurfaceLawNoseDrag).unwrap();
 //! let at_mach_2 = table.lookup(2.0, 5e7, 2f64.to_radians(), 0.0);
 //! assert!(at_mach_2.coefficients.cd > 0.0 && at_mach_2.coefficients.cl > 0.0);
 //! assert!(!at_mach_2.clamped);
@@ -46,6 +49,10 @@ pub mod table;
 pub use coefficients::{BodyCoefficients, WindCoefficients};
 pub use geometry::{
     Boattail, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape,
+};
+pub use predict::{
+    EulerNoseDrag, NoseFlowKey, NoseFlowNode, NoseFlowStore, NoseWaveDrag, NoseWaveTable,
+    SurfaceLawNoseDrag,
 };
 pub use table::{AeroTable, Lookup, TableAxes};
 

@@ -9,14 +9,14 @@
 //!
 //! ```
 //! use aero::geometry::{Body, Configuration, Nose, NoseShape};
-//! use aero::predict::{FlightCondition, Predictor};
+//! use aero::predict::{FlightCondition, Predictor, SurfaceLawNoseDrag};
 //! let config = Configuration {
 //!     nose: Nose { shape: NoseShape::TANGENT_PARABOLA, length_m: 1.24, base_diameter_m: 0.36 },
 //!     body: Body { diameter_m: 0.36, length_m: 6.05 },
 //!     boattail: None,
 //!     fin_sets: vec![],
 //! };
-//! let predictor = Predictor::new(&config).unwrap();
+//! let predictor = Predictor::new(&config, &SurfaceLawNoseDrag).unwrap();
 //! let c = predictor.coefficients(FlightCondition {
 //!     mach: 2.0, reynolds: 1e8, alpha_rad: 0.05, beta_rad: 0.0,
 //! });
@@ -163,15 +163,21 @@
 //!   coefficients rather than a default.
 
 mod boattail;
-pub mod euler;
+mod fins;
 mod flow;
 mod friction;
 mod lift;
 mod linear_body;
 mod nose_euler;
+mod nose_flow;
 
-use crate::geometry::{FinProfile, FinSet};
+pub use nose_euler::EulerNoseDrag;
+pub use nose_flow::{
+    NoseFlowKey, NoseFlowNode, NoseFlowStore, NoseWaveDrag, NoseWaveTable, SurfaceLawNoseDrag,
+};
+
 use crate::{AeroError, BodyCoefficients, Configuration, WindCoefficients};
+use fins::{FinTerms, fin_pressure_drag, fin_terms};
 use flow::{SurfacePressureLaw, hermite_fair};
 
 /// One flight condition.
@@ -187,48 +193,28 @@ pub struct FlightCondition {
     pub beta_rad: f64,
 }
 
-/// Predicts the wind-axis coefficients of `config` at `condition` (reference area pi d^2/4).
+/// Predicts the wind-axis coefficients of `config` at `condition` (reference area pi d^2/4),
+/// the nose wave drag from `nose_flow`.
 ///
 /// Convenience wrapper that builds a [`Predictor`] each call; build the predictor once when
 /// evaluating many points. Panics on an invalid geometry (use [`Predictor::new`] to get the error).
-pub fn predict(config: &Configuration, condition: FlightCondition) -> WindCoefficients {
-    match Predictor::new(config) {
+pub fn predict(
+    config: &Configuration,
+    condition: FlightCondition,
+    nose_flow: &dyn NoseWaveDrag,
+) -> WindCoefficients {
+    match Predictor::new(config, nose_flow) {
         Ok(p) => p.coefficients(condition),
         Err(e) => panic!("predict: {e}"),
     }
 }
 
-/// Keep the Euler nose-flow nodes in `dir` between processes (read when present, written once
-/// solved; file names carry a fingerprint of the solver, so another srocket never reads them),
-/// or only in memory with `None`, the default.
-pub fn set_nose_flow_cache(dir: Option<std::path::PathBuf>) {
-    nose_euler::set_disk_cache(dir);
-}
-
-/// Solves ahead of time the Euler nose-flow nodes that predictors of noses of `shape` at the
-/// fineness ratios `fineness` (nose length over base diameter) will need, calling
-/// `progress(done, total)` after each node; returns the number of nodes. Noses with a pointed
-/// tip need none (0). Optional: a [`Predictor`] solves what it needs itself; this lets a caller
-/// show the progress of that one-off work (about 2 s of CPU per node) before a sweep.
-pub fn prepare_nose_flow(
-    shape: crate::geometry::NoseShape,
-    fineness: &[f64],
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<usize, AeroError> {
-    nose_euler::prepare(shape, fineness, progress)
-}
-
-/// Last Mach node of the Euler nose wave drag.
-const NOSE_EULER_TOP_MACH: f64 = nose_euler::MACH_NODES[nose_euler::MACH_NODES.len() - 1];
 /// Number of nose surface elements in the wave-drag integral.
 const NOSE_ELEMENTS: usize = 64;
 /// Drag-divergence Mach number of the nose wave drag (start of the transonic fairing).
 const NOSE_DRAG_DIVERGENCE_MACH: f64 = 0.85;
 /// Lowest Mach number at which the supersonic nose surface-pressure law is used.
 const NOSE_SUPERSONIC_MACH: f64 = 1.1;
-/// Mid-chord-normal Mach number from which the fin wave drag is Ackeret's (end of the transonic
-/// fairing).
-const FIN_SUPERSONIC_NORMAL_MACH: f64 = 1.15;
 /// Mach number from which the body normal-force slope is the linear supersonic theory's (a
 /// cubic Hermite fairing from slender-body theory at M 1 up to here).
 const LINEAR_BODY_MACH: f64 = 1.2;
@@ -246,12 +232,6 @@ const LINEAR_BODY_MAX_BETA_SLOPE: f64 = 0.95;
 const LINEAR_BODY_PANELS: usize = 200;
 /// Stations on the nose of the linear-theory body polyline.
 const LINEAR_BODY_NOSE_STATIONS: usize = 48;
-
-/// Korn's airfoil technology factor kappa_A for conventional (NACA 6-series-like) sections at
-/// zero lift (Korn's equation as extended to sweep, see [`korn_lock_critical_mach`]).
-const KORN_KAPPA: f64 = 0.87;
-/// Coefficient of Lock's fourth-power drag-creep law, C_D,wave = 20 (M - M_crit)^4.
-const LOCK_COEFF: f64 = 20.0;
 
 /// The methods a [`Predictor`] chose where the choice depends on the configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -297,35 +277,6 @@ impl std::fmt::Display for Methods {
     }
 }
 
-/// Precomputed quantities of one fin set.
-#[derive(Debug, Clone)]
-struct FinTerms {
-    /// Fin wetted area / reference area.
-    wetted_ratio: f64,
-    /// Exposed planform area of all panels / reference area.
-    exposed_ratio: f64,
-    /// Mean aerodynamic chord / reference length (scales the Reynolds number).
-    mac_over_length: f64,
-    /// Form factor 1 + 2 t/c.
-    form_factor: f64,
-    /// Wave-drag factor k (t/c)^2 (k = 4 double wedge, 8 hexagonal, 0 flat plate).
-    wave_factor: f64,
-    /// cos of the mid-chord sweep.
-    cos_mid_sweep: f64,
-    /// Critical Mach number of the fin section (Korn-Lock), free stream.
-    crit_mach: f64,
-    /// Rounded leading edge frontal area / reference area times cos^2 of the LE sweep.
-    le_ratio: f64,
-    /// Square trailing edge area / reference area.
-    te_ratio: f64,
-    /// Aspect ratio of two joined panels.
-    aspect: f64,
-    /// Mid-chord sweep, rad.
-    mid_sweep_rad: f64,
-    /// (K_W(B) + K_B(W)) (N/2) S_panel / S_ref: multiplies the fin lift-curve slope.
-    lift_factor: f64,
-}
-
 /// A prediction model of one configuration, with everything geometric precomputed.
 #[derive(Debug, Clone)]
 pub struct Predictor {
@@ -339,15 +290,12 @@ pub struct Predictor {
     nose_elements: Vec<(f64, f64)>,
     /// Subsonic nose pressure-drag coefficient 0.8 sin^2(joint angle).
     nose_subsonic: f64,
-    /// Euler wave drag of a blunt-tipped nose at [`nose_euler::MACH_NODES`] (None: the
-    /// surface-pressure law is used).
-    nose_euler: Option<Vec<f64>>,
-    /// Fineness of the Euler node values over the nose's fineness: 1 inside the tabulated
-    /// range, below 1 for a nose more slender than its end (supersonic similarity, see
-    /// `nose_wave_euler`).
-    nose_euler_similarity: f64,
-    /// Euler over surface-law wave drag at the last Mach node (scales the law above it).
-    nose_euler_ratio: f64,
+    /// Supersonic wave drag table of a blunt-tipped nose from the [`NoseWaveDrag`] source
+    /// (None: the surface-pressure law is used).
+    nose_table: Option<NoseWaveTable>,
+    /// Table over surface-law wave drag at the table's last Mach node (scales the law above
+    /// it).
+    nose_table_ratio: f64,
     /// Nose wave drag and its Mach slope at [`NOSE_SUPERSONIC_MACH`].
     nose_supersonic_start: (f64, f64),
     /// Base area / S_ref.
@@ -429,8 +377,10 @@ impl AxialBreakdown {
 }
 
 impl Predictor {
-    /// Validates `config` and precomputes its geometric quantities.
-    pub fn new(config: &Configuration) -> Result<Self, AeroError> {
+    /// Validates `config` and precomputes its geometric quantities; the supersonic nose wave
+    /// drag comes from `nose_flow` ([`SurfaceLawNoseDrag`] for the surface-pressure law on
+    /// every nose, [`EulerNoseDrag`] for Euler solutions on blunt tips).
+    pub fn new(config: &Configuration, nose_flow: &dyn NoseWaveDrag) -> Result<Self, AeroError> {
         config.validate()?;
         let s_ref = config.reference_area_m2();
         let l_ref = config.reference_length_m();
@@ -450,19 +400,7 @@ impl Predictor {
             })
             .collect();
         let nose_subsonic = 0.8 * nose.joint_angle_rad().sin().powi(2);
-        let (fineness_min, fineness_max) = nose_euler::fineness_range();
-        let nose_fineness = nose.fineness();
-        // a blunt tip more slender than the last fineness node takes that node's values through
-        // the supersonic similarity rule (see `nose_wave_euler`)
-        let nose_euler = if nose.shape.has_blunt_tip() && nose_fineness >= fineness_min {
-            Some(nose_euler::mach_node_values(
-                nose.shape,
-                nose_fineness.min(fineness_max),
-            )?)
-        } else {
-            None
-        };
-        let nose_euler_similarity = (fineness_max / nose_fineness).min(1.0);
+        let nose_table = nose_flow.supersonic_table(nose.shape, nose.fineness())?;
 
         let base_ratio = config.base_area_m2() / s_ref;
         let boattail_ratio = config.boattail.map_or(0.0, |bt| {
@@ -499,9 +437,8 @@ impl Predictor {
             body_friction_area,
             nose_elements,
             nose_subsonic,
-            nose_euler,
-            nose_euler_similarity,
-            nose_euler_ratio: 1.0,
+            nose_table,
+            nose_table_ratio: 1.0,
             nose_supersonic_start: (0.0, 0.0),
             base_ratio,
             boattail_ratio,
@@ -511,9 +448,9 @@ impl Predictor {
             linear_body: None,
         };
         p.linear_body = p.linear_body_model(config);
-        if let Some(values) = &p.nose_euler {
-            p.nose_euler_ratio = p.nose_wave_euler(values, NOSE_EULER_TOP_MACH)
-                / p.nose_wave_law(NOSE_EULER_TOP_MACH);
+        if let Some(table) = &p.nose_table {
+            let top = table.top_mach();
+            p.nose_table_ratio = table.wave_drag(top) / p.nose_wave_law(top);
         }
         let h = 0.01;
         let w0 = p.nose_wave_supersonic(NOSE_SUPERSONIC_MACH);
@@ -525,7 +462,7 @@ impl Predictor {
     /// The methods chosen for this configuration (see [`Methods`]).
     pub fn methods(&self) -> Methods {
         Methods {
-            nose_wave_euler: self.nose_euler.is_some(),
+            nose_wave_euler: self.nose_table.is_some(),
             linear_body_hold_mach: self.linear_body.as_ref().map(|m| m.hold_mach),
             boattail_hold_mach: self.boattail_wave.and_then(|b| b.supersonic_hold_mach()),
         }
@@ -544,31 +481,15 @@ impl Predictor {
     /// Supersonic nose wave drag (on the nose base area, which is the reference area): the
     /// integral of C_p d(r^2)/R^2 over the nose with the local surface-pressure law.
     ///
-    /// Blunt-tipped noses use the Euler solutions instead (module `nose_euler`) up to the last
-    /// Mach node (6), and above it the surface-pressure law scaled by the ratio of the two at
-    /// that node, so the drag is continuous.
+    /// A nose with a table from the [`NoseWaveDrag`] source (blunt tips with [`EulerNoseDrag`])
+    /// uses it instead up to its last Mach node (6), and above it the surface-pressure law
+    /// scaled by the ratio of the two at that node, so the drag is continuous.
     fn nose_wave_supersonic(&self, mach: f64) -> f64 {
-        match &self.nose_euler {
-            Some(values) if mach <= NOSE_EULER_TOP_MACH => self.nose_wave_euler(values, mach),
-            Some(_) => self.nose_euler_ratio * self.nose_wave_law(mach),
+        match &self.nose_table {
+            Some(table) if mach <= table.top_mach() => table.wave_drag(mach),
+            Some(_) => self.nose_table_ratio * self.nose_wave_law(mach),
             None => self.nose_wave_law(mach),
         }
-    }
-
-    /// The Euler wave drag from the node values `values`. Inside the tabulated fineness range
-    /// they are this nose's own; a more slender nose (fineness f above the last node f_n) uses
-    /// the supersonic similarity rule for affinely related bodies (von Karman 1947; linearized
-    /// theory, where C_D / tau^2 depends only on beta tau, tau = 1/f): C_D(M, f) = s^2
-    /// C_D(M', f_n) with s = f_n/f and beta' = s beta (M' not below the first Mach node; the
-    /// rule is checked against the tabulated nodes in `similarity_rule_reproduces_a_node`).
-    fn nose_wave_euler(&self, values: &[f64], mach: f64) -> f64 {
-        let s = self.nose_euler_similarity;
-        if s >= 1.0 {
-            return nose_euler::at_mach(values, mach);
-        }
-        let beta = s * (mach * mach - 1.0).max(0.0).sqrt();
-        let similar_mach = (1.0 + beta * beta).sqrt().max(nose_euler::MACH_NODES[0]);
-        s * s * nose_euler::at_mach(values, similar_mach)
     }
 
     /// The supersonic nose wave drag from the local surface-pressure law (tangent cone and
@@ -860,274 +781,5 @@ impl LinearBody {
     }
 }
 
-/// Radius of the body at axial station `x_m` (nose, cylinder or boattail), m.
-fn body_radius_at(config: &Configuration, x_m: f64) -> f64 {
-    let ln = config.nose.length_m;
-    let lc = ln + config.body.length_m;
-    if x_m <= ln {
-        config.nose.radius_m(x_m)
-    } else if x_m <= lc {
-        0.5 * config.body.diameter_m
-    } else if let Some(bt) = config.boattail {
-        let f = ((x_m - lc) / bt.length_m).clamp(0.0, 1.0);
-        0.5 * (config.body.diameter_m + f * (bt.aft_diameter_m - config.body.diameter_m))
-    } else {
-        0.5 * config.body.diameter_m
-    }
-}
-
-fn fin_terms(f: &FinSet, config: &Configuration, s_ref: f64, l_ref: f64) -> FinTerms {
-    // t/c on the mean aerodynamic chord for Korn's critical Mach number, area-weighted for the
-    // friction form factor, (t/c)^2 area-weighted for the strip-integrated wave drag (they differ
-    // for a constant-thickness fin; see `FinSet::thickness_ratio_square_mean`)
-    let tau_c = f.thickness_ratio_mac();
-    let tau_area = f.thickness_ratio_area_mean();
-    let mac = f.mean_aerodynamic_chord_m();
-    let mid_sweep = f.mid_chord_sweep_rad();
-    let n = f64::from(f.count);
-    let wave_k = match f.profile {
-        FinProfile::DoubleWedge => 4.0,
-        FinProfile::Hexagonal => 8.0,
-        FinProfile::FlatPlate => 0.0,
-    };
-    let edge_area = n * f.thickness_span_integral_m2() / s_ref;
-    let (le_ratio, te_ratio) = match f.profile {
-        FinProfile::FlatPlate => (edge_area * f.le_sweep_rad.cos().powi(2), edge_area),
-        _ => (0.0, 0.0),
-    };
-    // interference: body radius at the root mid-chord
-    let r_body = body_radius_at(config, f.le_position_m + 0.5 * f.root_chord_m);
-    let tau = r_body / (r_body + f.span_m);
-    let (kwb, kbw) = lift::interference_factors(tau);
-    FinTerms {
-        wetted_ratio: f.wetted_area_m2() / s_ref,
-        exposed_ratio: f.exposed_area_m2() / s_ref,
-        mac_over_length: mac / l_ref,
-        form_factor: 1.0 + 2.0 * tau_area,
-        wave_factor: wave_k * f.thickness_ratio_square_mean(),
-        cos_mid_sweep: mid_sweep.cos(),
-        crit_mach: korn_lock_critical_mach(tau_c, mid_sweep.cos()),
-        le_ratio,
-        te_ratio,
-        aspect: f.aspect_ratio(),
-        mid_sweep_rad: mid_sweep,
-        lift_factor: (kwb + kbw) * 0.5 * n * f.panel_area_m2() / s_ref,
-    }
-}
-
-/// Critical Mach number (free stream) of a fin section of thickness ratio `tau_c` at zero lift on
-/// a planform of mid-chord sweep with cosine `cos_sweep`: Korn's drag-divergence Mach number
-/// extended to sweep by simple sweep theory, M_DD = kappa_A / cos L - (t/c) / cos^2 L (the lift
-/// term c_l / (10 cos^3 L) is zero), and M_crit = M_DD - (0.1/80)^(1/3), the Mach number from
-/// which Lock's law 20 (M - M_crit)^4 reaches the slope dC_D/dM = 0.1 that defines M_DD (Korn's
-/// equation as given by Mason, Virginia Tech "Configuration Aerodynamics" notes, ch. 7; the
-/// Korn-Lock combination as used by Gur, Mason and Schetz, J. Aircraft 47(6), 2010).
-fn korn_lock_critical_mach(tau_c: f64, cos_sweep: f64) -> f64 {
-    let m_dd = KORN_KAPPA / cos_sweep - tau_c / (cos_sweep * cos_sweep);
-    m_dd - (0.1 / (4.0 * LOCK_COEFF)).cbrt()
-}
-
-/// Zero-lift wave drag of one fin set's section, on the exposed planform area, at free-stream
-/// `mach`: Lock's drag creep 20 (M - M_crit)^4 from the Korn critical Mach number up to the
-/// drag-divergence Mach number M_DD = M_crit + (0.1/80)^(1/3); a cubic Hermite fairing from
-/// there (value and slope 0.1) to Ackeret's thin-airfoil value k (t/c)^2 cos L /
-/// sqrt(M^2 cos^2 L - 1) at the mid-chord-normal Mach 1.15 (value and slope); Ackeret above.
-fn fin_wave_drag(f: &FinTerms, mach: f64) -> f64 {
-    let c = f.cos_mid_sweep;
-    if f.wave_factor == 0.0 || mach <= f.crit_mach {
-        return 0.0;
-    }
-    let ackeret = |m: f64| f.wave_factor * c / ((m * c).powi(2) - 1.0).sqrt();
-    let m_hi = FIN_SUPERSONIC_NORMAL_MACH / c;
-    if mach >= m_hi {
-        return ackeret(mach);
-    }
-    let dm_dd = (0.1 / (4.0 * LOCK_COEFF)).cbrt();
-    let m_dd = f.crit_mach + dm_dd;
-    if mach <= m_dd {
-        return LOCK_COEFF * (mach - f.crit_mach).powi(4);
-    }
-    let y0 = LOCK_COEFF * dm_dd.powi(4);
-    let m0 = 4.0 * LOCK_COEFF * dm_dd.powi(3);
-    let y1 = ackeret(m_hi);
-    let m1 = -f.wave_factor * c * m_hi * c * c / ((m_hi * c).powi(2) - 1.0).powf(1.5);
-    hermite_fair(mach, m_dd, y0, m0, m_hi, y1, m1)
-}
-
-/// Fin wave, leading-edge and trailing-edge drag of one fin set at `mach` (base pressure
-/// magnitude `base_cp` at the same Mach).
-fn fin_pressure_drag(f: &FinTerms, mach: f64, base_cp: f64) -> f64 {
-    let wave = fin_wave_drag(f, mach);
-    // rounded leading edge, Hoerner's correlation on the LE frontal area (Niskanen eq. 3.89)
-    let le = if f.le_ratio > 0.0 {
-        let cd = if mach < 0.9 {
-            (1.0 - mach * mach).powf(-0.417) - 1.0
-        } else if mach < 1.0 {
-            1.0 - 1.785 * (mach - 0.9)
-        } else {
-            1.214 - 0.502 / mach.powi(2) + 0.1095 / mach.powi(4)
-        };
-        cd * f.le_ratio
-    } else {
-        0.0
-    };
-    // square trailing edge: base pressure on the trailing-edge area
-    let te = base_cp * f.te_ratio;
-    wave * f.exposed_ratio + le + te
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geometry::{Body, Nose, NoseShape};
-
-    fn nose_only(shape: NoseShape, fineness: f64) -> Configuration {
-        Configuration {
-            nose: Nose {
-                shape,
-                length_m: 2.0 * fineness,
-                base_diameter_m: 2.0,
-            },
-            body: Body {
-                diameter_m: 2.0,
-                length_m: 10.0,
-            },
-            boattail: None,
-            fin_sets: vec![],
-        }
-    }
-
-    #[test]
-    fn nose_integral_is_converged() {
-        // the 64-element surface-law integral against a 4096-element one (the blunt tips use
-        // the Euler values in flight, but the law is still their high-Mach shape)
-        for shape in [
-            NoseShape::TANGENT_PARABOLA,
-            NoseShape::Power { n: 0.5 },
-            NoseShape::Haack { c: 0.0 },
-            NoseShape::Ellipsoid,
-        ] {
-            let p = Predictor::new(&nose_only(shape, 3.0)).unwrap();
-            let lam = 6.0;
-            let fine: Vec<(f64, f64)> = crate::geometry::nose_nodes(4096)
-                .map(|(xi, dxi)| {
-                    let r = shape.radius_ratio(xi, lam);
-                    let s = shape.radius_ratio_slope(xi, lam);
-                    ((s / lam).atan().sin(), 2.0 * r * s * dxi)
-                })
-                .collect();
-            for m in [1.2, 2.0, 5.0] {
-                let law = SurfacePressureLaw::new(m);
-                let exact: f64 = fine.iter().map(|&(t, w)| law.surface_cp(t) * w).sum();
-                let got = p.nose_wave_law(m);
-                assert!(
-                    (got - exact).abs() < 0.01 * exact,
-                    "{shape:?} M {m}: 64 elements {got}, 4096 elements {exact}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn cone_nose_matches_cone_pressure() {
-        // the wave drag of a cone equals its surface pressure coefficient (up to the quadrature
-        // error of the 64-element sum of the weights, about 1e-4)
-        let p = Predictor::new(&nose_only(NoseShape::Cone, 3.0)).unwrap();
-        let theta = (1.0_f64 / 6.0).atan();
-        for m in [1.5, 3.0, 8.0] {
-            let expected = flow::cone_cp(m, theta);
-            let got = p.nose_pressure(m);
-            assert!(
-                (got - expected).abs() < 1e-3 * expected,
-                "M {m}: {got} vs {expected} (threshold 1e-3 relative)"
-            );
-        }
-    }
-
-    #[test]
-    fn korn_lock_onset_and_fin_wave_continuity() {
-        // unswept 10 % section: M_DD = 0.87 - 0.10 = 0.77 (Korn), M_crit = 0.77 - 0.1077
-        let m_crit = korn_lock_critical_mach(0.10, 1.0);
-        let expected = 0.77 - (0.1_f64 / 80.0).cbrt();
-        assert!(
-            (m_crit - expected).abs() < 1e-12,
-            "M_crit {m_crit}, expected {expected} (threshold 1e-12)"
-        );
-        // the wave drag is zero below M_crit, continuous through M_DD and the Ackeret join
-        let f = FinTerms {
-            wetted_ratio: 0.0,
-            exposed_ratio: 1.0,
-            mac_over_length: 0.1,
-            form_factor: 1.1,
-            wave_factor: 4.0 * 0.05 * 0.05,
-            cos_mid_sweep: 20f64.to_radians().cos(),
-            crit_mach: korn_lock_critical_mach(0.05, 20f64.to_radians().cos()),
-            le_ratio: 0.0,
-            te_ratio: 0.0,
-            aspect: 2.0,
-            mid_sweep_rad: 20f64.to_radians(),
-            lift_factor: 0.0,
-        };
-        assert_eq!(fin_wave_drag(&f, f.crit_mach - 1e-9), 0.0);
-        let mut last = fin_wave_drag(&f, 0.5);
-        for i in 1..=2000 {
-            let m = 0.5 + 0.0005 * f64::from(i);
-            let v = fin_wave_drag(&f, m);
-            assert!(v >= 0.0 && v.is_finite(), "M {m}: {v}");
-            assert!(
-                (v - last).abs() < 1e-3,
-                "jump at M {m}: {last} -> {v} (threshold 1e-3)"
-            );
-            last = v;
-        }
-    }
-
-    #[test]
-    fn similarity_rule_reproduces_a_node() {
-        // A von Karman nose of fineness 12 sqrt(2) = 17.0, beyond the last node (12), from that
-        // node by the similarity rule, against a direct Euler solve at 17.0 on the solver's
-        // default grid (the table nodes stop at 12 because a power-1/4 nose does not converge
-        // at M 6 on the table grid there; von Karman does). Linearized theory makes the rule
-        // exact for slender bodies; measured within 1 % at M 1.5-4, limit 3 % (the table and
-        // default grids differ by up to 2 %).
-        let shape = NoseShape::Haack { c: 0.0 };
-        let fineness = 12.0 * 2f64.sqrt();
-        let p = Predictor::new(&nose_only(shape, fineness)).unwrap();
-        assert!(p.nose_euler_similarity < 0.71);
-        let lam = 2.0 * fineness;
-        let profile = move |xi: f64| shape.radius_ratio(xi, lam);
-        for mach in [1.5, 2.0, 3.0, 4.0] {
-            let direct =
-                euler::nose_wave_drag(&profile, fineness, mach, &Default::default()).unwrap();
-            assert!(direct.converged, "M {mach}");
-            let rule = p.nose_pressure(mach);
-            println!("M {mach}: similarity {rule:.5}, direct {:.5}", direct.cd);
-            assert!(
-                (rule / direct.cd - 1.0).abs() < 0.03,
-                "M {mach}: similarity {rule:.5} vs direct {:.5}",
-                direct.cd
-            );
-        }
-        // continuous across the end of the range
-        let at = |f: f64| {
-            Predictor::new(&nose_only(shape, f))
-                .unwrap()
-                .nose_pressure(2.0)
-        };
-        let (end, beyond) = (at(12.0), at(12.0 * (1.0 + 1e-9)));
-        // (a relative change of 1e-9 in fineness moves C_D by about 2e-9: it scales as f^-2)
-        assert!((end - beyond).abs() < 1e-8 * end, "{end} vs {beyond}");
-    }
-
-    #[test]
-    fn nose_pressure_is_continuous_through_transonic() {
-        let p = Predictor::new(&nose_only(NoseShape::TANGENT_PARABOLA, 3.0)).unwrap();
-        let mut last = p.nose_pressure(0.5);
-        for i in 1..1000 {
-            let m = 0.5 + 0.002 * i as f64;
-            let v = p.nose_pressure(m);
-            assert!((v - last).abs() < 0.01, "jump at M {m}: {last} -> {v}");
-            last = v;
-        }
-    }
-}
+mod tests;

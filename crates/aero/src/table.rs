@@ -257,10 +257,14 @@ pub struct AeroTable {
 impl AeroTable {
     /// Builds a table by predicting every grid point of `axes` for `config` with
     /// [`Predictor`](crate::predict::Predictor) (reference area pi d^2/4, eq. 13; reference
-    /// length the total length).
-    pub fn predict(config: &Configuration, axes: &TableAxes) -> Result<Self, AeroError> {
+    /// length the total length), the supersonic nose wave drag from `nose_flow`.
+    pub fn predict(
+        config: &Configuration,
+        axes: &TableAxes,
+        nose_flow: &dyn crate::predict::NoseWaveDrag,
+    ) -> Result<Self, AeroError> {
         axes.validate()?;
-        let p = crate::predict::Predictor::new(config)?;
+        let p = crate::predict::Predictor::new(config, nose_flow)?;
         // same row-major order as the table (Mach slowest, beta fastest)
         let data = p
             .coefficients_grid(&axes.mach, &axes.reynolds, &axes.alpha_rad, &axes.beta_rad)
@@ -1160,8 +1164,9 @@ mod tests {
     fn predicted_table_matches_the_predictor_and_does_not_overshoot() {
         let config = paper_config();
         let axes = TableAxes::paper_default();
-        let t = AeroTable::predict(&config, &axes).unwrap();
-        let p = crate::predict::Predictor::new(&config).unwrap();
+        let nose = crate::predict::SurfaceLawNoseDrag;
+        let t = AeroTable::predict(&config, &axes, &nose).unwrap();
+        let p = crate::predict::Predictor::new(&config, &nose).unwrap();
         assert_eq!(t.reference_area_m2(), config.reference_area_m2());
         assert_eq!(t.reference_length_m(), config.total_length_m());
         for &(im, ir, ia, ib) in &[(0, 0, 0, 0), (5, 3, 2, 1), (21, 5, 5, 5), (7, 2, 0, 3)] {

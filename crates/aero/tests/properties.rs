@@ -4,17 +4,17 @@
 
 mod common;
 
-use aero::predict::{FlightCondition, Predictor};
+use aero::predict::{FlightCondition, Predictor, SurfaceLawNoseDrag};
 
 fn configs() -> Vec<(&'static str, Predictor)> {
     vec![
         (
             "paper 7.29 x 0.36",
-            Predictor::new(&common::paper(7.29, 0.36)).unwrap(),
+            Predictor::new(&common::paper(7.29, 0.36), &SurfaceLawNoseDrag).unwrap(),
         ),
         (
             "blunt corner 3 x 1.5",
-            Predictor::new(&common::paper(3.0, 1.5)).unwrap(),
+            Predictor::new(&common::paper(3.0, 1.5), &SurfaceLawNoseDrag).unwrap(),
         ),
     ]
 }
@@ -177,7 +177,7 @@ fn coefficients_are_continuous_in_mach() {
 
 #[test]
 fn grid_matches_pointwise_prediction() {
-    let p = Predictor::new(&common::paper(7.29, 0.36)).unwrap();
+    let p = Predictor::new(&common::paper(7.29, 0.36), &SurfaceLawNoseDrag).unwrap();
     let mach = [0.5, 1.1, 3.0];
     let re = [1e6, 1e8];
     let alpha: Vec<f64> = [0.0, 2.0, 10.0]
@@ -207,7 +207,7 @@ fn grid_matches_pointwise_prediction() {
 
 #[test]
 fn invalid_conditions_give_nan_not_a_default() {
-    let p = Predictor::new(&common::paper(7.29, 0.36)).unwrap();
+    let p = Predictor::new(&common::paper(7.29, 0.36), &SurfaceLawNoseDrag).unwrap();
     for (m, re) in [
         (0.0, 1e7),
         (-1.0, 1e7),
@@ -229,7 +229,7 @@ fn invalid_conditions_give_nan_not_a_default() {
 fn drag_of_the_paper_rocket_is_plausible() {
     // order-of-magnitude bands for a slender finned rocket (l/d 20): subsonic C_D0 0.2-0.6,
     // peak near M 1-1.3 higher than subsonic, hypersonic lower than the peak
-    let p = Predictor::new(&common::paper(7.29, 0.36)).unwrap();
+    let p = Predictor::new(&common::paper(7.29, 0.36), &SurfaceLawNoseDrag).unwrap();
     let cd = |m: f64| p.coefficients(cond(m, 0.0, 0.0)).cd;
     let (sub, peak, hyper) = (cd(0.5), cd(1.15), cd(8.0));
     println!("C_D0: M 0.5 {sub:.3}, M 1.15 {peak:.3}, M 8 {hyper:.3}");

@@ -18,7 +18,7 @@
 
 mod common;
 
-use aero::predict::Predictor;
+use aero::predict::{Predictor, SurfaceLawNoseDrag};
 
 const RE_PER_M: f64 = 9.8e6;
 
@@ -48,7 +48,7 @@ fn rows() -> Vec<Row> {
 fn predictor() -> (Predictor, f64) {
     let config = common::arcas();
     let re = RE_PER_M * config.reference_length_m();
-    (Predictor::new(&config).unwrap(), re)
+    (Predictor::new(&config, &SurfaceLawNoseDrag).unwrap(), re)
 }
 
 /// Predicted value comparable with the data at `mach`: the forebody axial force (no base drag)

@@ -7,8 +7,8 @@
 //!
 //! The parabolic series (finite tip angle) use the tangent-cone/modified-Newtonian surface
 //! law; the blunt-tipped noses (infinite tip slope: power series n < 1, ellipsoid, Haack
-//! series) use srocket's axisymmetric Euler solver (`aero::predict::euler`, tabulated by
-//! `predict::nose_euler`). With the Euler solver 48 of the 50 points at M >= 1.1 pass; the
+//! series) use srocket's axisymmetric Euler solver (the `euler` crate, tabulated by
+//! `aero::EulerNoseDrag`). With the Euler solver 48 of the 50 points at M >= 1.1 pass; the
 //! surface law had been 20-85 % high on the blunt noses at M 1.2-2.6 and 35-55 % high on the
 //! Haack noses at M 1.1-1.2. Euler errors: ellipsoid -8 to +6 %, power 1/4 -18 to -5 %,
 //! power 3/4 -16 to -6 %, LV-Haack -16 to +6 %, von Karman -14 to +9 % from M 1.2.
@@ -21,7 +21,11 @@
 //! 0.055/0.070/0.081 at M 1.05/1.1/1.2, Euler 0.076/0.086/0.088). In both the measured drag
 //! rises later in Mach than the inviscid one; the shock/boundary-layer interaction of a
 //! near-sonic free stream, which an Euler solution does not have, is the likely cause. Not
-//! tuned.
+//! tuned: the grid-converged inviscid result is accepted for blunt-tipped noses at M 1.1
+//! (issue 11), and the two `expected_deviation_*` tests assert the documented miss instead of
+//! the tolerance at that point (each fails if the deviation grows beyond or shrinks below its
+//! stated band, so a change of the solver or the data that moves it is seen), while the other
+//! points of the two noses are checked against the tolerance as everywhere.
 //!
 //! Methods investigated before the Euler solver and not adopted (same nine shapes and points):
 //! second-order shock-expansion (needs a finite tip angle below detachment: none of the
@@ -33,7 +37,7 @@
 mod common;
 
 use aero::geometry::{Body, Configuration, Nose, NoseShape};
-use aero::predict::Predictor;
+use aero::predict::{EulerNoseDrag, Predictor};
 
 /// A fineness-3 nose of unit base diameter on a long cylinder.
 fn predictor(shape: NoseShape) -> Predictor {
@@ -50,10 +54,23 @@ fn predictor(shape: NoseShape) -> Predictor {
         boattail: None,
         fin_sets: vec![],
     };
-    Predictor::new(&config).unwrap()
+    // one source per test: each test's nose is its own node (fineness 3 is node 0)
+    Predictor::new(&config, &EulerNoseDrag::new()).unwrap()
+}
+
+/// A documented miss: at `mach` the relative deviation (predicted - data) / data is expected in
+/// `lo..=hi` instead of within the tolerance.
+struct ExpectedDeviation {
+    mach: f64,
+    lo: f64,
+    hi: f64,
 }
 
 fn check(name: &str, shape: NoseShape) {
+    check_with(name, shape, None);
+}
+
+fn check_with(name: &str, shape: NoseShape, expected: Option<ExpectedDeviation>) {
     let p = predictor(shape);
     let mut failures = Vec::new();
     let mut checked = 0;
@@ -67,7 +84,24 @@ fn check(name: &str, shape: NoseShape) {
         let pred = p.axial_breakdown(mach, 1e7).nose_pressure;
         let tol = (0.2 * data).max(0.015);
         println!("{name} M {mach:.3}: data {data:.3}, predicted {pred:.4}, threshold {tol:.3}");
-        if mach >= 1.1 {
+        if let Some(e) = expected.as_ref().filter(|e| e.mach == mach) {
+            let deviation = (pred - data) / data;
+            println!(
+                "{name} M {mach}: deviation {:+.1} %, expected {:+.0} to {:+.0} %",
+                100.0 * deviation,
+                100.0 * e.lo,
+                100.0 * e.hi
+            );
+            if !(e.lo <= deviation && deviation <= e.hi) {
+                failures.push(format!(
+                    "{name} M {mach}: expected the documented deviation {:+.0} to {:+.0} %, got {:+.1} % (data {data:.3}, predicted {pred:.4})",
+                    100.0 * e.lo,
+                    100.0 * e.hi,
+                    100.0 * deviation
+                ));
+            }
+            checked += 1;
+        } else if mach >= 1.1 {
             checked += 1;
             if (pred - data).abs() > tol {
                 failures.push(format!(
@@ -101,10 +135,17 @@ fn validate_nose_wave_drag_power_three_quarter() {
     check("power_0.75", NoseShape::Power { n: 0.75 });
 }
 
+/// Power 1/2 at M 1.1: the grid-converged inviscid drag is +36 % above TR R-100 (Euler 0.080,
+/// data 0.059; see the module docs), accepted (issue 11); band +30 to +42 %. The other four
+/// points (M 1.2-2.6, -1 to +5 %) are checked against the tolerance.
 #[test]
-#[ignore = "misses at M 1.1 only: Euler 0.080 vs 0.059 (|diff| 0.021 > 0.015); the other 4 points within -1 to +5 %; see the module docs"]
-fn validate_nose_wave_drag_power_half() {
-    check("power_0.5", NoseShape::Power { n: 0.5 });
+fn expected_deviation_power_half_at_mach_1_1() {
+    let expected = ExpectedDeviation {
+        mach: 1.1,
+        lo: 0.30,
+        hi: 0.42,
+    };
+    check_with("power_0.5", NoseShape::Power { n: 0.5 }, Some(expected));
 }
 
 #[test]
@@ -112,10 +153,17 @@ fn validate_nose_wave_drag_power_quarter() {
     check("power_0.25", NoseShape::Power { n: 0.25 });
 }
 
+/// Von Karman at M 1.1: the grid-converged inviscid drag is +23 % above TR R-100 (Euler 0.086,
+/// data 0.070; see the module docs), accepted (issue 11); band +18 to +28 %. The other five
+/// points (M 1.2-3.6, -14 to +9 %) are checked against the tolerance.
 #[test]
-#[ignore = "misses at M 1.1 only: Euler 0.086 vs 0.070 (|diff| 0.016 > 0.015); the other 5 points within -14 to +9 %; see the module docs"]
-fn validate_nose_wave_drag_von_karman() {
-    check("von_karman", NoseShape::Haack { c: 0.0 });
+fn expected_deviation_von_karman_at_mach_1_1() {
+    let expected = ExpectedDeviation {
+        mach: 1.1,
+        lo: 0.18,
+        hi: 0.28,
+    };
+    check_with("von_karman", NoseShape::Haack { c: 0.0 }, Some(expected));
 }
 
 #[test]

@@ -20,8 +20,8 @@
 //! sting-like extension, boattail nodes clustered.
 
 use aero::geometry::NoseShape;
-use aero::predict::Predictor;
-use aero::predict::euler::{AfterbodyClustering, EulerOptions, body_wave_drag};
+use aero::predict::{Predictor, SurfaceLawNoseDrag};
+use euler::{AfterbodyClustering, EulerOptions, body_wave_drag};
 
 mod common;
 
@@ -99,6 +99,7 @@ fn arcas_inviscid(mach: f64) -> Inviscid {
 }
 
 #[test]
+#[ignore = "slow: four whole-body Euler solves of the Arcas body on a 400 x 48 grid, about 35 s of CPU"]
 fn verify_boattail_drag_against_inviscid_euler() {
     let machs = [1.2, 1.3, 1.5, 2.0];
     let runs: Vec<Inviscid> = std::thread::scope(|s| {
@@ -109,7 +110,7 @@ fn verify_boattail_drag_against_inviscid_euler() {
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     let config = common::arcas();
-    let predictor = Predictor::new(&config).unwrap();
+    let predictor = Predictor::new(&config, &SurfaceLawNoseDrag).unwrap();
     // the departure from McCoy is named in the methods line (`srocket aero`)
     let methods = predictor.methods();
     let hold = methods

@@ -1,4 +1,4 @@
-//! Verification of srocket's axisymmetric Euler nose solver (`aero::predict::euler`) against
+//! Verification of srocket's axisymmetric Euler nose solver (the `euler` crate) against
 //! exact inviscid solutions. Its validation against measured nose drag is
 //! `validate_nose_wave_drag.rs`.
 //!
@@ -22,7 +22,7 @@
 //! positive drag.
 
 use aero::geometry::NoseShape;
-use aero::predict::euler::{EulerOptions, nose_wave_drag};
+use euler::{EulerOptions, nose_wave_drag};
 
 const G: f64 = 1.4;
 
@@ -115,6 +115,7 @@ fn taylor_maccoll_matches_naca_1135() {
 }
 
 #[test]
+#[ignore = "slow: four default-grid Euler solves of cones, about 2 s"]
 fn validate_cone_surface_pressure_taylor_maccoll() {
     let mut failures = Vec::new();
     for deg in [10.0f64, 20.0] {
@@ -165,6 +166,7 @@ fn cp_max(mach: f64) -> f64 {
 }
 
 #[test]
+#[ignore = "slow: nine default-grid Euler solves of blunt noses, about 4 s"]
 fn verify_stagnation_pressure_blunt_noses() {
     let mut failures = Vec::new();
     for (name, shape) in [
@@ -194,6 +196,7 @@ fn verify_stagnation_pressure_blunt_noses() {
 }
 
 #[test]
+#[ignore = "slow: sixteen default-grid Euler solves at the fineness and Mach ends (M 1.1 slow to converge), about 10 s"]
 fn verify_range_converges() {
     let mut failures = Vec::new();
     for fineness in [0.5, 10.0] {

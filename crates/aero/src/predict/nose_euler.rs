@@ -1,39 +1,43 @@
-//! Supersonic wave drag of blunt-tipped noses from the Euler solver ([`super::euler`]),
-//! tabulated lazily over fineness and Mach number and shared by every predictor of the process.
+//! Supersonic wave drag of blunt-tipped noses from the `euler` crate's solver, tabulated
+//! lazily over fineness and Mach number: the [`EulerNoseDrag`] source.
 //!
 //! The inviscid nose wave drag on the base area depends only on the nose shape, its fineness
-//! L/d and the Mach number. A solve takes about 0.2 s on the grid used here, far too long to repeat for every
-//! configuration of a design sweep, so the solutions are computed at fixed nodes and
-//! interpolated:
+//! L/d and the Mach number. A solve takes about 0.2 s on the grid used here, far too long to
+//! repeat for every configuration of a design sweep, so the solutions are computed at fixed
+//! nodes and interpolated:
 //! - Mach nodes [`MACH_NODES`] from 1.1 to 6, monotone cubic (PCHIP) in Mach between them;
 //! - fineness nodes 3 * 2^(k/4) (every 19 %, fineness 3 of the NASA TR R-100 noses is a node),
 //!   linear in (log fineness, log drag) between the two nodes around the wanted fineness (exact
 //!   for a power law, which the wave drag nearly is); a fineness on a node uses that node.
 //!
-//! A node (one shape, one fineness, all Mach nodes) is solved once per process, on all cores,
-//! the first time a predictor needs it; concurrent predictors wait for the same node instead
-//! of solving it twice. Interpolation in fineness is checked against a direct solve in the
-//! tests (`fineness_interpolation_matches_a_direct_solve`).
+//! A node (one shape, one fineness, all Mach nodes) is solved once per source value, its Mach
+//! numbers in parallel through rayon (so a source used from inside a rayon sweep shares its
+//! pool). Predictors that need a node being solved share the work: each takes the Mach numbers
+//! nobody has started and then waits only for solves running on other threads (each solve is
+//! serial, so the wait always ends; no thread ever waits on a rayon job it might itself be
+//! holding up). Interpolation in fineness is checked against a direct solve in the tests
+//! (`fineness_interpolation_matches_a_direct_solve`).
 //!
-//! Nodes can also persist between processes: after [`set_disk_cache`] names a directory, a
-//! node is read from a file there if one exists and written there once solved (one small text
-//! file per node, written under a temporary name and renamed). A file's name carries a
-//! fingerprint of the solver's and the geometry's source code and of the table settings, so a
-//! new srocket never reads values computed by another; a file that does not parse is ignored
-//! and solved again. The library writes nothing unless asked; the `srocket` command sets the
-//! directory (see its README).
+//! Nodes can also persist: with a [`NoseFlowStore`] a node is read from it if it holds one
+//! that matches the Mach nodes, and saved to it once solved. The store key carries a
+//! fingerprint (`euler::REVISION` and a hash of the solver options and the Mach nodes), so a
+//! source never reads values solved with other numerics.
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::panic::AssertUnwindSafe;
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 
-use super::euler::{EulerOptions, nose_wave_drag};
+use euler::{EulerOptions, nose_wave_drag};
+use rayon::prelude::*;
+
+use super::nose_flow::{
+    NoseFlowKey, NoseFlowNode, NoseFlowStore, NoseWaveDrag, NoseWaveTable, ShapeKey, shape_key,
+};
 use crate::AeroError;
 use crate::geometry::NoseShape;
-use crate::table::pchip;
 
 /// Mach numbers at which the Euler solutions are tabulated.
-pub(crate) const MACH_NODES: [f64; 11] = [1.1, 1.2, 1.3, 1.4, 1.6, 1.8, 2.0, 2.5, 3.0, 4.0, 6.0];
+const MACH_NODES: [f64; 11] = [1.1, 1.2, 1.3, 1.4, 1.6, 1.8, 2.0, 2.5, 3.0, 4.0, 6.0];
 /// Smallest fineness-node index: 3 * 2^(-14/4) = 0.27.
 const K_MIN: i32 = -14;
 /// Largest fineness-node index: 3 * 2^(8/4) = 12 (at 17 a power-1/4 nose at M 6 does not
@@ -43,33 +47,6 @@ const K_MAX: i32 = 8;
 /// Fineness L/d of node `k`.
 fn fineness_node(k: i32) -> f64 {
     3.0 * 2f64.powf(f64::from(k) / 4.0)
-}
-
-/// Range of fineness ratios covered by the nodes.
-pub(crate) fn fineness_range() -> (f64, f64) {
-    (fineness_node(K_MIN), fineness_node(K_MAX))
-}
-
-/// A hashable identity of the nose shape (its kind and parameter).
-type ShapeKey = (u8, u64);
-
-fn shape_key(shape: NoseShape) -> ShapeKey {
-    match shape {
-        NoseShape::Parabolic { k } => (0, k.to_bits()),
-        NoseShape::Power { n } => (1, n.to_bits()),
-        NoseShape::Cone => (2, 0),
-        NoseShape::TangentOgive => (3, 0),
-        NoseShape::Haack { c } => (4, c.to_bits()),
-        NoseShape::Ellipsoid => (5, 0),
-    }
-}
-
-/// One solved node: the wave drag at each of [`MACH_NODES`], or the solver's error message.
-type Node = Arc<OnceLock<Result<Vec<f64>, String>>>;
-
-fn cache() -> &'static Mutex<HashMap<(ShapeKey, i32), Node>> {
-    static CACHE: OnceLock<Mutex<HashMap<(ShapeKey, i32), Node>>> = OnceLock::new();
-    CACHE.get_or_init(|| Mutex::new(HashMap::new()))
 }
 
 /// Solver settings of the tabulated nodes: a 64 x 32 grid, half the cells of the solver's
@@ -83,41 +60,298 @@ fn table_options() -> EulerOptions {
     }
 }
 
-/// `f(0) .. f(n - 1)` spread round-robin over the available cores, in index order.
-fn on_all_cores<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |c| c.get())
-        .min(n.max(1));
-    let mut out: Vec<Option<T>> = (0..n).map(|_| None).collect();
-    std::thread::scope(|scope| {
-        let f = &f;
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                scope.spawn(move || {
-                    (t..n)
-                        .step_by(threads)
-                        .map(|i| (i, f(i)))
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        for handle in handles {
-            for (i, value) in handle.join().expect("Euler nose solve panicked") {
-                out[i] = Some(value);
-            }
-        }
-    });
-    out.into_iter().flatten().collect()
+/// One Mach solve of a node.
+#[derive(Debug, Clone)]
+enum Task {
+    /// Nobody has started it.
+    Open,
+    /// A thread is solving it (serially).
+    Claimed,
+    /// Solved, or the solver's message.
+    Done(Result<f64, String>),
 }
 
-/// Solves `shape` at fineness `fineness` at every Mach node, spread over the available cores.
-fn solve_node(shape: NoseShape, fineness: f64) -> Result<Vec<f64>, String> {
-    let length_over_radius = 2.0 * fineness;
-    let profile = move |xi: f64| shape.radius_ratio(xi, length_over_radius);
-    let options = table_options();
-    on_all_cores(MACH_NODES.len(), |i| {
-        let mach = MACH_NODES[i];
-        match nose_wave_drag(&profile, fineness, mach, &options) {
+/// A node being solved or solved: its Mach solves and, once all are done, its values.
+#[derive(Debug)]
+struct NodeState {
+    /// Whether the store was asked for the node.
+    store_checked: bool,
+    tasks: Vec<Task>,
+    values: Option<Result<Vec<f64>, String>>,
+}
+
+#[derive(Debug)]
+struct NodeSlot {
+    state: Mutex<NodeState>,
+    done: Condvar,
+}
+
+impl NodeSlot {
+    fn lock(&self) -> MutexGuard<'_, NodeState> {
+        self.state.lock().unwrap_or_else(|p| p.into_inner())
+    }
+}
+
+/// Blunt-tipped noses from Euler solutions tabulated over fineness and Mach nodes (module
+/// docs); pointed tips, and noses blunter than the first fineness node (0.27), take the
+/// surface-pressure law (`None`). Solved nodes are kept in the value (share it by `Arc` between
+/// the predictors of a sweep) and, with [`Self::with_store`], in a store.
+#[derive(Debug)]
+pub struct EulerNoseDrag {
+    options: EulerOptions,
+    fingerprint: String,
+    store: Option<Arc<dyn NoseFlowStore>>,
+    memo: Mutex<HashMap<(ShapeKey, i32), Arc<NodeSlot>>>,
+}
+
+impl Default for EulerNoseDrag {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl EulerNoseDrag {
+    /// Mach numbers at which the Euler solutions are tabulated.
+    pub const MACH_NODES: [f64; 11] = MACH_NODES;
+
+    /// Solver settings of the production tabulation: the solver's defaults on a 64 x 32 grid
+    /// (within 2 % of its default 96 x 48, about twice as fast).
+    pub fn table_options() -> EulerOptions {
+        table_options()
+    }
+
+    /// The production tabulation ([`table_options`], [`MACH_NODES`]), in memory only.
+    pub fn new() -> Self {
+        Self::with_solver_options(table_options())
+    }
+
+    /// The tabulation on other solver settings (a coarse grid for quick tests); its
+    /// fingerprint differs, so a store never mixes its nodes with the production ones.
+    pub fn with_solver_options(options: EulerOptions) -> Self {
+        let fingerprint = fingerprint(&options);
+        Self {
+            options,
+            fingerprint,
+            store: None,
+            memo: Mutex::new(HashMap::new()),
+        }
+    }
+
+    /// Reads nodes from `store` and saves the ones solved there.
+    pub fn with_store(mut self, store: Arc<dyn NoseFlowStore>) -> Self {
+        self.store = Some(store);
+        self
+    }
+
+    /// `euler::REVISION` and a hash of the solver options and the Mach nodes: the part of the
+    /// store key that changes with the numerics.
+    pub fn fingerprint(&self) -> &str {
+        &self.fingerprint
+    }
+
+    /// Range of fineness ratios covered by the nodes (0.27 to 12).
+    pub fn fineness_range() -> (f64, f64) {
+        (fineness_node(K_MIN), fineness_node(K_MAX))
+    }
+
+    /// Solves ahead of time every node that predictors of `shape` at the fineness ratios
+    /// `fineness` (nose length over base diameter) will read, calling `progress(done, total)`
+    /// first and after each node; returns the number of nodes (0 for a pointed tip, which
+    /// needs none). Optional: a predictor solves what it needs itself; this lets a caller show
+    /// the progress of that one-off work (about 2 s of CPU per node) before a sweep.
+    pub fn prepare(
+        &self,
+        shape: NoseShape,
+        fineness: &[f64],
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<usize, AeroError> {
+        if !shape.has_blunt_tip() {
+            return Ok(0);
+        }
+        // a nose more slender than the last node uses that node (similarity rule)
+        let hi = Self::fineness_range().1;
+        let mut ks: Vec<i32> = fineness
+            .iter()
+            .flat_map(|&f| nodes_for(f.min(hi)))
+            .collect();
+        ks.sort_unstable();
+        ks.dedup();
+        progress(0, ks.len());
+        // nodes in parallel (each also spreads its Mach numbers over the pool); the count and
+        // the report under one lock, so the reports come in order
+        let done = Mutex::new(0usize);
+        ks.par_iter().try_for_each(|&k| {
+            self.node(shape, k)?;
+            let mut n = done.lock().unwrap_or_else(|p| p.into_inner());
+            *n += 1;
+            progress(*n, ks.len());
+            Ok::<(), AeroError>(())
+        })?;
+        Ok(ks.len())
+    }
+
+    /// The wave drag of `shape` at fineness `fineness` (within [`Self::fineness_range`]) at
+    /// each of [`MACH_NODES`], interpolated between fineness nodes.
+    pub fn mach_node_values(&self, shape: NoseShape, fineness: f64) -> Result<Vec<f64>, AeroError> {
+        let ks = nodes_for(fineness);
+        let (Some(&below), Some(&last)) = (ks.first(), ks.last()) else {
+            let (lo, hi) = Self::fineness_range();
+            return Err(AeroError::NoseFlowSolver {
+                shape: format!("{shape:?}"),
+                fineness,
+                reason: format!("fineness outside the tabulated range {lo:.3}..{hi:.3}"),
+            });
+        };
+        if below == last {
+            return self.node(shape, below);
+        }
+        let u = 4.0 * (fineness / 3.0).log2();
+        let (lo, hi) = (self.node(shape, below)?, self.node(shape, last)?);
+        // linear in (log fineness, log drag): exact for a power law cd ~ fineness^-p
+        let t = u - f64::from(below);
+        Ok(lo
+            .iter()
+            .zip(&hi)
+            .map(|(&a, &b)| {
+                if a > 0.0 && b > 0.0 {
+                    (a.ln() + t * (b.ln() - a.ln())).exp()
+                } else {
+                    a + t * (b - a)
+                }
+            })
+            .collect())
+    }
+
+    /// Node `k` of `shape`: from the memo, else from the store, else solved (and then saved).
+    fn node(&self, shape: NoseShape, k: i32) -> Result<Vec<f64>, AeroError> {
+        let slot = {
+            let mut memo = self.memo.lock().unwrap_or_else(|p| p.into_inner());
+            Arc::clone(memo.entry((shape_key(shape), k)).or_insert_with(|| {
+                Arc::new(NodeSlot {
+                    state: Mutex::new(NodeState {
+                        store_checked: false,
+                        tasks: vec![Task::Open; MACH_NODES.len()],
+                        values: None,
+                    }),
+                    done: Condvar::new(),
+                })
+            }))
+        };
+        let fineness = fineness_node(k);
+        let key = NoseFlowKey {
+            fingerprint: self.fingerprint.clone(),
+            shape,
+            node: k,
+            fineness,
+        };
+        self.load_once(&slot, &key);
+        if let Some(values) = slot.lock().values.clone() {
+            return self.named(values, shape, fineness);
+        }
+        // take every Mach solve nobody has started (in parallel), then wait for the rest
+        (0..MACH_NODES.len()).into_par_iter().for_each(|i| {
+            let claimed = {
+                let mut state = slot.lock();
+                let open = matches!(state.tasks[i], Task::Open);
+                if open {
+                    state.tasks[i] = Task::Claimed;
+                }
+                open
+            };
+            if claimed {
+                // serial: nothing between the claim and the result waits on anything (and a
+                // panic is an error of this Mach number, so no waiter is left waiting)
+                let solved = std::panic::catch_unwind(AssertUnwindSafe(|| {
+                    self.solve(shape, fineness, MACH_NODES[i])
+                }))
+                .unwrap_or_else(|_| Err(format!("Mach {}: the solver panicked", MACH_NODES[i])));
+                self.finish(&slot, &key, i, solved);
+            }
+        });
+        let mut state = slot.lock();
+        while state.values.is_none() {
+            state = slot.done.wait(state).unwrap_or_else(|p| p.into_inner());
+        }
+        let values = state.values.clone().expect("values set");
+        drop(state);
+        self.named(values, shape, fineness)
+    }
+
+    /// The node's values, or its solver message as an error naming the node.
+    fn named(
+        &self,
+        values: Result<Vec<f64>, String>,
+        shape: NoseShape,
+        fineness: f64,
+    ) -> Result<Vec<f64>, AeroError> {
+        values.map_err(|reason| AeroError::NoseFlowSolver {
+            shape: format!("{shape:?}"),
+            fineness,
+            reason,
+        })
+    }
+
+    /// Asks the store for the node, once per slot (nodes that do not match the Mach nodes
+    /// are ignored and solved again).
+    fn load_once(&self, slot: &NodeSlot, key: &NoseFlowKey) {
+        let Some(store) = &self.store else { return };
+        let mut state = slot.lock();
+        if state.store_checked {
+            return;
+        }
+        state.store_checked = true;
+        let loaded = store.load(key).filter(|node| {
+            node.mach == MACH_NODES
+                && node.wave_drag.len() == MACH_NODES.len()
+                && node.wave_drag.iter().all(|v| v.is_finite())
+        });
+        if let Some(node) = loaded {
+            state.tasks = node.wave_drag.iter().map(|&v| Task::Done(Ok(v))).collect();
+            state.values = Some(Ok(node.wave_drag));
+            slot.done.notify_all();
+        }
+    }
+
+    /// Records Mach solve `i`; the thread that completes the node assembles its values, saves
+    /// them to the store and wakes the waiting threads.
+    fn finish(&self, slot: &NodeSlot, key: &NoseFlowKey, i: usize, solved: Result<f64, String>) {
+        let completed = {
+            let mut state = slot.lock();
+            state.tasks[i] = Task::Done(solved);
+            let all: Option<Vec<Result<f64, String>>> = state
+                .tasks
+                .iter()
+                .map(|t| match t {
+                    Task::Done(r) => Some(r.clone()),
+                    _ => None,
+                })
+                .collect();
+            match all {
+                Some(results) if state.values.is_none() => {
+                    let values: Result<Vec<f64>, String> = results.into_iter().collect();
+                    state.values = Some(values.clone());
+                    slot.done.notify_all();
+                    values.ok()
+                }
+                _ => None,
+            }
+        };
+        if let (Some(values), Some(store)) = (completed, &self.store) {
+            store.save(
+                key,
+                &NoseFlowNode {
+                    mach: MACH_NODES.to_vec(),
+                    wave_drag: values,
+                },
+            );
+        }
+    }
+
+    /// One Euler solve of `shape` at fineness `fineness` and Mach `mach`.
+    fn solve(&self, shape: NoseShape, fineness: f64, mach: f64) -> Result<f64, String> {
+        let length_over_radius = 2.0 * fineness;
+        let profile = move |xi: f64| shape.radius_ratio(xi, length_over_radius);
+        match nose_wave_drag(&profile, fineness, mach, &self.options) {
             Ok(r) if r.converged => Ok(r.cd),
             Ok(r) => Err(format!(
                 "Mach {mach}: not converged after {} iterations (drag {})",
@@ -125,140 +359,41 @@ fn solve_node(shape: NoseShape, fineness: f64) -> Result<Vec<f64>, String> {
             )),
             Err(e) => Err(format!("Mach {mach}: {e}")),
         }
-    })
-    .into_iter()
-    .collect()
-}
-
-fn disk_dir() -> &'static Mutex<Option<PathBuf>> {
-    static DIR: OnceLock<Mutex<Option<PathBuf>>> = OnceLock::new();
-    DIR.get_or_init(|| Mutex::new(None))
-}
-
-/// Keep solved nodes in `dir` (created when first written) and read them from there, for this
-/// and later processes; `None` (the default) keeps them in memory only.
-pub fn set_disk_cache(dir: Option<PathBuf>) {
-    *disk_dir().lock().unwrap_or_else(|p| p.into_inner()) = dir;
-}
-
-/// FNV-1a (64 bit) of the sources and settings that determine a node's values.
-fn fingerprint() -> u64 {
-    static PRINT: OnceLock<u64> = OnceLock::new();
-    *PRINT.get_or_init(|| {
-        let settings = format!("{MACH_NODES:?} {:?}", table_options());
-        [
-            include_str!("euler.rs"),
-            include_str!("nose_euler.rs"),
-            include_str!("../geometry.rs"),
-            settings.as_str(),
-        ]
-        .iter()
-        .flat_map(|s| s.bytes())
-        .fold(0xcbf2_9ce4_8422_2325, |h, b| {
-            (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-        })
-    })
-}
-
-/// File of node `k` of `shape` in `dir`.
-fn node_file(dir: &Path, shape: NoseShape, k: i32) -> PathBuf {
-    let (kind, param) = shape_key(shape);
-    dir.join(format!(
-        "nose-euler-{:016x}-{kind}-{param:016x}-k{k}.txt",
-        fingerprint()
-    ))
-}
-
-/// Last line of a complete node file (a file cut short anywhere lacks it).
-const NODE_FILE_END: &str = "# end";
-
-/// The node from its file, if there is one that parses: one "mach value" line per Mach node,
-/// the Mach numbers equal to [`MACH_NODES`], the values finite, and the end line last.
-fn load_node(path: &Path) -> Option<Vec<f64>> {
-    let text = std::fs::read_to_string(path).ok()?;
-    if text.lines().last() != Some(NODE_FILE_END) {
-        return None;
-    }
-    let rows: Vec<&str> = text
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
-        .collect();
-    if rows.len() != MACH_NODES.len() {
-        return None;
-    }
-    rows.iter()
-        .zip(MACH_NODES)
-        .map(|(row, mach)| {
-            let mut cols = row.split_whitespace();
-            let m: f64 = cols.next()?.parse().ok()?;
-            let v: f64 = cols.next()?.parse().ok()?;
-            (m == mach && v.is_finite() && cols.next().is_none()).then_some(v)
-        })
-        .collect()
-}
-
-/// Writes the node's file (best effort: a cache that cannot be written is not an error).
-fn store_node(path: &Path, shape: NoseShape, fineness: f64, values: &[f64]) {
-    let Some(dir) = path.parent() else { return };
-    let mut text = format!(
-        "# srocket Euler nose wave drag on the base area: {shape:?}, fineness {fineness}\n"
-    );
-    for (mach, v) in MACH_NODES.iter().zip(values) {
-        // shortest representation that reads back to the same f64
-        text.push_str(&format!("{mach} {v}\n"));
-    }
-    text.push_str(NODE_FILE_END);
-    text.push('\n');
-    // unique per process and moment, so writers sharing the directory (other hosts with the
-    // same process id included) never write the same temporary file
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos());
-    let tmp = path.with_extension(format!("tmp-{}-{nanos}", std::process::id()));
-    let written = std::fs::create_dir_all(dir)
-        .and_then(|()| std::fs::write(&tmp, text))
-        .and_then(|()| std::fs::rename(&tmp, path));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
     }
 }
 
-/// Node `k` of `shape` from the disk cache, or solved (and then stored there).
-fn load_or_solve(shape: NoseShape, k: i32) -> Result<Vec<f64>, String> {
-    let fineness = fineness_node(k);
-    let dir = disk_dir().lock().unwrap_or_else(|p| p.into_inner()).clone();
-    let Some(dir) = dir else {
-        return solve_node(shape, fineness);
-    };
-    let path = node_file(&dir, shape, k);
-    if let Some(values) = load_node(&path) {
-        return Ok(values);
+impl NoseWaveDrag for EulerNoseDrag {
+    /// Blunt tips from fineness 0.27 on; a nose more slender than the last node (12) takes that
+    /// node through the supersonic similarity rule (see [`NoseWaveTable::wave_drag`]).
+    fn supersonic_table(
+        &self,
+        shape: NoseShape,
+        fineness: f64,
+    ) -> Result<Option<NoseWaveTable>, AeroError> {
+        let (fineness_min, fineness_max) = Self::fineness_range();
+        if !(shape.has_blunt_tip() && fineness >= fineness_min) {
+            return Ok(None);
+        }
+        let values = self.mach_node_values(shape, fineness.min(fineness_max))?;
+        let similarity = (fineness_max / fineness).min(1.0);
+        NoseWaveTable::new(MACH_NODES.to_vec(), values, similarity).map(Some)
     }
-    let solved = solve_node(shape, fineness)?;
-    store_node(&path, shape, fineness, &solved);
-    Ok(solved)
 }
 
-/// The node `k` of `shape`, solving it if no predictor has yet.
-fn node(shape: NoseShape, k: i32) -> Result<Vec<f64>, AeroError> {
-    let cell = {
-        let mut map = cache().lock().unwrap_or_else(|p| p.into_inner());
-        Arc::clone(map.entry((shape_key(shape), k)).or_default())
-    };
-    let fineness = fineness_node(k);
-    cell.get_or_init(|| load_or_solve(shape, k))
-        .clone()
-        .map_err(|reason| AeroError::NoseFlowSolver {
-            shape: format!("{shape:?}"),
-            fineness,
-            reason,
-        })
+/// `euler::REVISION` and the FNV-1a (64 bit) hash of the settings that determine a node's
+/// values: the solver options, the Mach nodes and the fineness-node rule.
+fn fingerprint(options: &EulerOptions) -> String {
+    let settings = format!("{MACH_NODES:?} {options:?} fineness 3 * 2^(k/4)");
+    let hash = settings.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    format!("e{}-{hash:016x}", euler::REVISION)
 }
 
-/// The fineness nodes [`mach_node_values`] reads for `fineness` (empty outside
-/// [`fineness_range`]).
+/// The fineness nodes [`EulerNoseDrag::mach_node_values`] reads for `fineness` (empty outside
+/// the range).
 fn nodes_for(fineness: f64) -> Vec<i32> {
-    let (lo, hi) = fineness_range();
+    let (lo, hi) = EulerNoseDrag::fineness_range();
     if !(lo..=hi).contains(&fineness) {
         return Vec::new();
     }
@@ -270,224 +405,5 @@ fn nodes_for(fineness: f64) -> Vec<i32> {
     vec![below, below + 1]
 }
 
-/// Solves ahead of time every node that predictors of `shape` at the fineness ratios
-/// `fineness` will read, calling `progress(done, total)` first and after each; returns the number of
-/// nodes (0 for a pointed tip, which needs none).
-pub(crate) fn prepare(
-    shape: NoseShape,
-    fineness: &[f64],
-    progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<usize, AeroError> {
-    if !shape.has_blunt_tip() {
-        return Ok(0);
-    }
-    // a nose more slender than the last node uses that node (similarity rule, see `Predictor`)
-    let hi = fineness_range().1;
-    let mut ks: Vec<i32> = fineness
-        .iter()
-        .flat_map(|&f| nodes_for(f.min(hi)))
-        .collect();
-    ks.sort_unstable();
-    ks.dedup();
-    progress(0, ks.len());
-    // nodes in parallel (each also spreads its Mach numbers over the cores); the count and
-    // the report under one lock, so the reports come in order
-    let done = Mutex::new(0usize);
-    on_all_cores(ks.len(), |i| {
-        node(shape, ks[i])?;
-        let mut n = done.lock().unwrap_or_else(|p| p.into_inner());
-        *n += 1;
-        progress(*n, ks.len());
-        Ok(())
-    })
-    .into_iter()
-    .collect::<Result<(), AeroError>>()?;
-    Ok(ks.len())
-}
-
-/// The wave drag of `shape` at fineness `fineness` (within [`fineness_range`]) at each of
-/// [`MACH_NODES`], interpolated between fineness nodes.
-pub(crate) fn mach_node_values(shape: NoseShape, fineness: f64) -> Result<Vec<f64>, AeroError> {
-    let ks = nodes_for(fineness);
-    let (Some(&below), Some(&last)) = (ks.first(), ks.last()) else {
-        let (lo, hi) = fineness_range();
-        return Err(AeroError::NoseFlowSolver {
-            shape: format!("{shape:?}"),
-            fineness,
-            reason: format!("fineness outside the tabulated range {lo:.3}..{hi:.3}"),
-        });
-    };
-    if below == last {
-        return node(shape, below);
-    }
-    let u = 4.0 * (fineness / 3.0).log2();
-    let (lo, hi) = (node(shape, below)?, node(shape, last)?);
-    // linear in (log fineness, log drag): exact for a power law cd ~ fineness^-p
-    let t = u - f64::from(below);
-    Ok(lo
-        .iter()
-        .zip(&hi)
-        .map(|(&a, &b)| {
-            if a > 0.0 && b > 0.0 {
-                (a.ln() + t * (b.ln() - a.ln())).exp()
-            } else {
-                a + t * (b - a)
-            }
-        })
-        .collect())
-}
-
-/// The wave drag at `mach` in [`MACH_NODES`]'s range from the node values `values`.
-pub(crate) fn at_mach(values: &[f64], mach: f64) -> f64 {
-    pchip::interpolate_1d(&MACH_NODES, values, mach)
-}
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn node_files_round_trip_and_bad_ones_are_refused() {
-        let dir = std::env::temp_dir().join(format!("srocket-node-test-{}", std::process::id()));
-        let shape = NoseShape::Power { n: 0.777 };
-        let path = node_file(&dir, shape, 3);
-        let values: Vec<f64> = MACH_NODES.iter().map(|m| 0.1 / m + 1e-17 * m).collect();
-        store_node(&path, shape, fineness_node(3), &values);
-        let back = load_node(&path).expect("written node reads back");
-        assert!(
-            back.iter()
-                .zip(&values)
-                .all(|(a, b)| a.to_bits() == b.to_bits()),
-            "not bit-exact: {back:?} vs {values:?}"
-        );
-        let text = std::fs::read_to_string(&path).unwrap();
-        // a file cut short anywhere (a crash, a full disk) is refused
-        for cut in 0..text.len() - 1 {
-            std::fs::write(&path, &text[..cut]).unwrap();
-            assert!(
-                load_node(&path).is_none(),
-                "accepted a cut at {cut}:\n{}",
-                &text[..cut]
-            );
-        }
-        // complete files with a wrong row are refused; the same rebuild of the good rows is not
-        let rows: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
-        let complete = |data: &[&str]| format!("{}\n{NODE_FILE_END}\n", data.join("\n"));
-        let with_last = |last: &str| {
-            let mut r = rows[..rows.len() - 1].to_vec();
-            r.push(last);
-            complete(&r)
-        };
-        std::fs::write(&path, complete(&rows)).unwrap();
-        assert!(
-            load_node(&path).is_some(),
-            "the rebuilt good file is refused"
-        );
-        let bad = [
-            complete(&rows).replacen("1.1 ", "1.15 ", 1), // wrong Mach node
-            complete(&rows[..5]),                         // too few rows
-            with_last("6 NaN"),                           // not finite
-            with_last("6 0.01 0.02"),                     // extra column
-        ];
-        for b in bad {
-            std::fs::write(&path, &b).unwrap();
-            assert!(load_node(&path).is_none(), "accepted:\n{b}");
-        }
-        // another fingerprint, shape or node never shares the file
-        assert_ne!(path, node_file(&dir, shape, 4));
-        assert_ne!(path, node_file(&dir, NoseShape::Power { n: 0.778 }, 3));
-        let _ = std::fs::remove_dir_all(&dir);
-    }
-
-    #[test]
-    fn fineness_interpolation_matches_a_direct_solve() {
-        // von Karman nose at fineness 2.2 (between the nodes 2.12 and 2.52, the farthest from
-        // both is 2.31) against a direct Euler solve at 2.2: interpolation error within 2 % at
-        // M 1.2 and 2
-        let shape = NoseShape::Haack { c: 0.0 };
-        let fineness = 2.2;
-        let interpolated = mach_node_values(shape, fineness).unwrap();
-        let profile = |xi: f64| shape.radius_ratio(xi, 2.0 * fineness);
-        for (i, mach) in [(1, 1.2), (6, 2.0)] {
-            assert_eq!(MACH_NODES[i], mach);
-            let direct = nose_wave_drag(&profile, fineness, mach, &table_options())
-                .unwrap()
-                .cd;
-            let err = (interpolated[i] - direct) / direct;
-            assert!(
-                err.abs() < 0.02,
-                "M {mach}: interpolated {:.5}, direct {direct:.5} ({:+.2} %, threshold 2 %)",
-                interpolated[i],
-                100.0 * err
-            );
-        }
-    }
-
-    #[test]
-    fn table_grid_agrees_with_the_default_grid() {
-        for (shape, mach) in [
-            (NoseShape::Haack { c: 0.0 }, 1.2),
-            (NoseShape::Power { n: 0.25 }, 2.0),
-        ] {
-            let profile = |xi: f64| shape.radius_ratio(xi, 6.0);
-            let solve =
-                |options: &EulerOptions| nose_wave_drag(&profile, 3.0, mach, options).unwrap().cd;
-            let (table, default) = (solve(&table_options()), solve(&EulerOptions::default()));
-            let err = (table - default) / default;
-            assert!(
-                err.abs() < 0.02,
-                "{shape:?} M {mach}: 64 x 32 {table:.5}, 96 x 48 {default:.5} ({:+.2} %, threshold 2 %)",
-                100.0 * err
-            );
-        }
-    }
-
-    #[test]
-    fn the_extreme_fineness_nodes_converge() {
-        // the tabulated range (fineness 0.27 and 12) on the table grid, at the ends and the
-        // middle of the Mach range, for shape parameters near the ends of their ranges too:
-        // converged, finite and positive
-        let mut failures = Vec::new();
-        for shape in [
-            NoseShape::Power { n: 0.1 },
-            NoseShape::Power { n: 0.25 },
-            NoseShape::Power { n: 0.75 },
-            NoseShape::Power { n: 0.95 },
-            NoseShape::Ellipsoid,
-            NoseShape::Haack { c: 0.0 },
-            NoseShape::Haack { c: 2.0 / 3.0 },
-        ] {
-            for k in [K_MIN, K_MAX] {
-                let fineness = fineness_node(k);
-                let profile = |xi: f64| shape.radius_ratio(xi, 2.0 * fineness);
-                for mach in [MACH_NODES[0], 2.0, MACH_NODES[MACH_NODES.len() - 1]] {
-                    match nose_wave_drag(&profile, fineness, mach, &table_options()) {
-                        Ok(r) if r.converged && r.cd.is_finite() && r.cd > 0.0 => {}
-                        Ok(r) => failures.push(format!(
-                            "{shape:?} fineness {fineness:.3} M {mach}: cd {}, converged {}",
-                            r.cd, r.converged
-                        )),
-                        Err(e) => {
-                            failures.push(format!("{shape:?} fineness {fineness:.3} M {mach}: {e}"))
-                        }
-                    }
-                }
-            }
-        }
-        assert!(failures.is_empty(), "{}", failures.join("\n"));
-    }
-
-    #[test]
-    fn nodes_are_cached() {
-        let shape = NoseShape::Power { n: 0.5 };
-        let a = mach_node_values(shape, 3.0).unwrap();
-        // fineness 3 is node 0, and it is now held (solved) in the cache
-        let solved = cache()
-            .lock()
-            .unwrap()
-            .get(&(shape_key(shape), 0))
-            .and_then(|cell| cell.get().cloned());
-        assert_eq!(solved, Some(Ok(a.clone())));
-        assert_eq!(mach_node_values(shape, 3.0).unwrap(), a);
-    }
-}
+mod tests;

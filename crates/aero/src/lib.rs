@@ -9,6 +9,14 @@
 //! - wind-axis coefficients C_D (along -v), C_L (along n_W) and C_Q (along h_W), reference area
 //!   pi d^2 / 4 (paper eq. 13), reference length the total body length.
 //!
+//! The supersonic wave drag of the nose enters every prediction through a [`NoseWaveDrag`]
+//! source passed in by the caller: [`SurfaceLawNoseDrag`] (the tangent-cone/Newtonian surface
+//! law on every nose: instant, for tests and quick runs; pointed tips use it with any source)
+//! or [`EulerNoseDrag`] (blunt tips from the `euler` crate's solutions, tabulated over fineness
+//! and Mach nodes and memoised in the value: share one by `Arc` across a sweep; with a
+//! [`NoseFlowStore`] its nodes persist, e.g. the `srocket` command's files). The crate holds no
+//! process-global state and writes no file unless given a store.
+//!
 //! ```
 //! use aero::{
 //!     AeroTable, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape,

@@ -52,21 +52,25 @@
 //!     0-18 % high; tests `validate_nose_wave_drag_*`). The tangent parabola of the paper is
 //!     one of these.
 //!   - blunt tips (infinite slope: power series n < 1, ellipsoid, Haack series), where that
-//!     law was 20-85 % high: srocket's axisymmetric Euler solver (module [`euler`]: HLLC,
+//!     law was 20-85 % high: srocket's axisymmetric Euler solver (the `euler` crate: HLLC,
 //!     MUSCL, body-fitted grid, local time stepping; cones within 1.2 % of Taylor-Maccoll,
-//!     stagnation pressure within 1.5 % of Rayleigh's), solved once per process at fixed
-//!     fineness and Mach nodes and interpolated (module `nose_euler`), for nose fineness
+//!     stagnation pressure within 1.5 % of Rayleigh's), when the predictor is given the
+//!     [`EulerNoseDrag`] source (the nose wave drag enters through the [`NoseWaveDrag`] trait;
+//!     [`SurfaceLawNoseDrag`] takes the surface law for blunt tips too), solved once per source
+//!     at fixed fineness and Mach nodes and interpolated (module `nose_euler`), for nose fineness
 //!     0.27-12 and M 1.1-6 (convergence checked at both fineness ends for power n 0.1-0.95,
 //!     the ellipsoid and Haack C = 0 and 2/3 at M 1.1, 2 and 6; a node that does not converge
 //!     is an error that names it, never a silent value); above M 6 the surface law scaled to
 //!     the Euler value at M 6. Against
 //!     TR R-100 the ellipsoid, power 1/4, 1/2, 3/4 and both Haack noses are within -18 % to
 //!     +9 % at M 1.2-3.6; at M 1.1 von Karman (+23 %) and power 1/2 (+36 %, 0.021) miss the
-//!     tolerance, where the measured drag rises later in Mach than any inviscid solution. A
+//!     tolerance, where the measured drag rises later in Mach than any inviscid solution (the
+//!     grid-converged inviscid result is accepted there; tests `expected_deviation_*`). A
 //!     new blunt-tipped nose costs about 4 s of CPU the first time (two fineness nodes of
-//!     eleven solves of about 0.2 s, spread over the cores), nothing after; a design sweep
-//!     solves each fineness node once (the paper's grid with a von Karman nose: about 10
-//!     nodes, half a minute; kept on disk between runs by the `srocket` command). A nose more
+//!     eleven solves of about 0.2 s, spread over the rayon pool), nothing after with the same
+//!     source; a design sweep solves each fineness node once (the paper's grid with a von
+//!     Karman nose: about 10 nodes, half a minute; kept on disk between runs by the `srocket`
+//!     command through a [`NoseFlowStore`]; the library writes nothing by itself). A nose more
 //!     slender than the last node (fineness 12; the paper's grid reaches 12.75 at l = 15 m,
 //!     d = 0.2 m) takes that node through the supersonic similarity rule C_D(M, f) =
 //!     (12/f)^2 C_D(M', 12), beta' = beta 12/f (within 1 % of a direct solve at fineness 17);
@@ -170,28 +174,17 @@ mod lift;
 mod linear_body;
 mod nose_euler;
 mod nose_flow;
+mod terms;
 
 pub use nose_euler::EulerNoseDrag;
 pub use nose_flow::{
     NoseFlowKey, NoseFlowNode, NoseFlowStore, NoseWaveDrag, NoseWaveTable, SurfaceLawNoseDrag,
 };
+pub use terms::{AxialBreakdown, FlightCondition, MachTerms};
 
 use crate::{AeroError, BodyCoefficients, Configuration, WindCoefficients};
 use fins::{FinTerms, fin_pressure_drag, fin_terms};
 use flow::{SurfacePressureLaw, hermite_fair};
-
-/// One flight condition.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FlightCondition {
-    /// Free-stream Mach number.
-    pub mach: f64,
-    /// Reynolds number on the configuration's reference length (total length).
-    pub reynolds: f64,
-    /// Angle of attack, rad.
-    pub alpha_rad: f64,
-    /// Sideslip angle, rad.
-    pub beta_rad: f64,
-}
 
 /// Predicts the wind-axis coefficients of `config` at `condition` (reference area pi d^2/4),
 /// the nose wave drag from `nose_flow`.
@@ -330,50 +323,6 @@ struct LinearBody {
     start: (f64, f64),
     /// Value at `hold_mach`.
     hold_value: f64,
-}
-
-/// The Mach-dependent part of a prediction (cache it per Mach number when building tables).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MachTerms {
-    /// Mach number.
-    pub mach: f64,
-    /// Zero-lift pressure axial force: nose wave drag, base, boattail and fin pressure drag.
-    pub pressure_axial: f64,
-    /// Base drag alone (part of `pressure_axial`).
-    pub base_axial: f64,
-    /// Sum over the fin sets of the fin normal-force slope including interference, per rad.
-    pub fin_normal_slope: f64,
-    /// Potential-flow normal-force slope of the body (nose, cylinder, boattail) at zero
-    /// incidence, per rad: slender-body theory subsonic, linear supersonic theory above M 1.2.
-    pub body_normal_slope: f64,
-}
-
-/// The zero-lift axial-force coefficient split into its components (reference area pi d^2/4).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxialBreakdown {
-    /// Skin friction of body and fins (with form factors).
-    pub friction: f64,
-    /// Nose pressure (wave) drag.
-    pub nose_pressure: f64,
-    /// Base drag.
-    pub base: f64,
-    /// Boattail pressure drag.
-    pub boattail: f64,
-    /// Fin wave, leading- and trailing-edge drag.
-    pub fin_pressure: f64,
-}
-
-impl AxialBreakdown {
-    /// Total zero-lift axial force C_A0.
-    pub fn total(&self) -> f64 {
-        self.friction + self.nose_pressure + self.base + self.boattail + self.fin_pressure
-    }
-
-    /// Forebody axial force: the total without the base drag (what a base-corrected wind-tunnel
-    /// measurement reports).
-    pub fn forebody(&self) -> f64 {
-        self.total() - self.base
-    }
 }
 
 impl Predictor {

@@ -51,8 +51,8 @@ impl Default for EulerOptions {
     }
 }
 
-/// Extra body-node clustering of the afterbody of [`body_wave_drag`] (none on the nose-only
-/// grid of [`nose_wave_drag`]).
+/// Extra body-node clustering of the afterbody of [`body_wave_drag`](crate::body_wave_drag) (none on the nose-only
+/// grid of [`nose_wave_drag`](crate::nose_wave_drag)).
 #[derive(Debug, Clone, Copy)]
 pub struct AfterbodyClustering {
     /// Peak of the added node density at each afterbody break (base density 1).

@@ -120,7 +120,7 @@ impl EulerNoseDrag {
         table_options()
     }
 
-    /// The production tabulation ([`table_options`], [`MACH_NODES`]), in memory only.
+    /// The production tabulation ([`Self::table_options`], [`Self::MACH_NODES`]), in memory only.
     pub fn new() -> Self {
         Self::with_solver_options(table_options())
     }
@@ -191,7 +191,7 @@ impl EulerNoseDrag {
     }
 
     /// The wave drag of `shape` at fineness `fineness` (within [`Self::fineness_range`]) at
-    /// each of [`MACH_NODES`], interpolated between fineness nodes.
+    /// each of [`Self::MACH_NODES`], interpolated between fineness nodes.
     pub fn mach_node_values(&self, shape: NoseShape, fineness: f64) -> Result<Vec<f64>, AeroError> {
         let ks = nodes_for(fineness);
         let (Some(&below), Some(&last)) = (ks.first(), ks.last()) else {

@@ -7,6 +7,7 @@ pub mod cli;
 pub mod commands;
 pub mod eng;
 pub mod mission;
+pub mod nose_flow_store;
 pub mod outputs;
 pub mod report;
 pub mod run;

@@ -24,6 +24,9 @@ pub struct SearchContext {
     pub problem: DesignProblem,
     /// The explicit vehicle's motor (read from its file once).
     pub motor: Option<Motor>,
+    /// The supersonic wave drag of blunt-tipped noses, shared by every configuration (also
+    /// inside `problem`).
+    pub nose_flow: Arc<aero::EulerNoseDrag>,
 }
 
 /// A vehicle ready to fly, with its sizing (sized vehicles).
@@ -56,9 +59,13 @@ impl SearchContext {
         let resolved = mission
             .resolve()
             .map_err(crate::commands::BadInput::from_error)?;
+        let nose_flow = Arc::new(aero::EulerNoseDrag::new());
         let aero = match resolved.imported {
             Some(table) => DesignAero::Imported(table),
-            None => DesignAero::Predicted(mission.aero_axes.clone()),
+            None => DesignAero::Predicted {
+                axes: mission.aero_axes.clone(),
+                nose_flow: nose_flow.clone(),
+            },
         };
         let scenario = Scenario::new(
             Earth::SPHERICAL,
@@ -86,6 +93,7 @@ impl SearchContext {
                 aero,
             },
             motor: resolved.motor,
+            nose_flow,
             mission,
         })
     }
@@ -95,11 +103,21 @@ impl SearchContext {
         &self.problem.coefficients
     }
 
+    /// The same context with `nose_flow` as the source of the nose wave drag (the command
+    /// passes one that keeps its nodes on disk; [`Self::new`] keeps them in memory).
+    pub fn with_nose_flow(mut self, nose_flow: Arc<aero::EulerNoseDrag>) -> Self {
+        if let DesignAero::Predicted { nose_flow: n, .. } = &mut self.problem.aero {
+            *n = nose_flow.clone();
+        }
+        self.nose_flow = nose_flow;
+        self
+    }
+
     /// The imported table, if the mission has one.
     pub fn imported(&self) -> Option<&Arc<AeroTable>> {
         match &self.problem.aero {
             DesignAero::Imported(t) => Some(t),
-            DesignAero::Predicted(_) => None,
+            DesignAero::Predicted { .. } => None,
         }
     }
 
@@ -159,6 +177,7 @@ impl SearchContext {
                     None => Arc::new(AeroTable::predict(
                         &e.configuration,
                         &self.mission.aero_axes,
+                        &*self.nose_flow,
                     )?),
                 };
                 Ok(Prepared {

@@ -9,9 +9,18 @@
 //! - wind-axis coefficients C_D (along -v), C_L (along n_W) and C_Q (along h_W), reference area
 //!   pi d^2 / 4 (paper eq. 13), reference length the total body length.
 //!
+//! The supersonic wave drag of the nose enters every prediction through a [`NoseWaveDrag`]
+//! source passed in by the caller: [`SurfaceLawNoseDrag`] (the tangent-cone/Newtonian surface
+//! law on every nose: instant, for tests and quick runs; pointed tips use it with any source)
+//! or [`EulerNoseDrag`] (blunt tips from the `euler` crate's solutions, tabulated over fineness
+//! and Mach nodes and memoised in the value: share one by `Arc` across a sweep; with a
+//! [`NoseFlowStore`] its nodes persist, e.g. the `srocket` command's files). The crate holds no
+//! process-global state and writes no file unless given a store.
+//!
 //! ```
 //! use aero::{
-//!     AeroTable, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape, TableAxes,
+//!     AeroTable, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape,
+//!     SurfaceLawNoseDrag, TableAxes,
 //! };
 //!
 //! // A 5 m, 0.3 m rocket with a tangent-parabola nose and four tail fins.
@@ -30,7 +39,9 @@
 //!         profile: FinProfile::DoubleWedge,
 //!     }],
 //! };
-//! let table = AeroTable::predict(&config, &TableAxes::paper_default()).unwrap();
+//! // A pointed tip: the surface-pressure law is the nose wave drag with any source.
+//! let table =
+//!     AeroTable::predict(&config, &TableAxes::paper_default(), &SurfaceLawNoseDrag).unwrap();
 //! let at_mach_2 = table.lookup(2.0, 5e7, 2f64.to_radians(), 0.0);
 //! assert!(at_mach_2.coefficients.cd > 0.0 && at_mach_2.coefficients.cl > 0.0);
 //! assert!(!at_mach_2.clamped);
@@ -46,6 +57,10 @@ pub mod table;
 pub use coefficients::{BodyCoefficients, WindCoefficients};
 pub use geometry::{
     Boattail, Body, Configuration, FinProfile, FinSet, FinThickness, Nose, NoseShape,
+};
+pub use predict::{
+    EulerNoseDrag, NoseFlowKey, NoseFlowNode, NoseFlowStore, NoseWaveDrag, NoseWaveTable,
+    SurfaceLawNoseDrag,
 };
 pub use table::{AeroTable, Lookup, TableAxes};
 

@@ -102,14 +102,14 @@ impl<'p> Evaluator<'p> {
 
     /// Predicts (or shares the imported) tables of (l, d), without the memo.
     pub fn tables(&self, length_m: f64, diameter_m: f64) -> Result<Tables, DesignError> {
-        let axes = match &self.problem.aero {
+        let (axes, nose_flow) = match &self.problem.aero {
             AeroSource::Imported(t) => {
                 return Ok(Tables {
                     vehicle: t.clone(),
                     ogive: t.clone(),
                 });
             }
-            AeroSource::Predicted(axes) => axes,
+            AeroSource::Predicted { axes, nose_flow } => (axes, nose_flow.as_ref()),
         };
         // The payload does not change the geometry: size with any payload.
         let sized = sizing::size(
@@ -121,7 +121,7 @@ impl<'p> Evaluator<'p> {
             &self.problem.coefficients,
         )?;
         let predict = |what: &'static str, config| {
-            AeroTable::predict(config, axes).map_err(|source| DesignError::Aero {
+            AeroTable::predict(config, axes, nose_flow).map_err(|source| DesignError::Aero {
                 what,
                 length_m,
                 diameter_m,

@@ -43,7 +43,10 @@
 //!     scenario,
 //!     coefficients: sizing::Coefficients::paper(248.312),
 //!     space,
-//!     aero: AeroSource::Predicted(aero::TableAxes::paper_default()),
+//!     aero: AeroSource::Predicted {
+//!         axes: aero::TableAxes::paper_default(),
+//!         nose_flow: std::sync::Arc::new(aero::EulerNoseDrag::new()),
+//!     },
 //! };
 //! let evaluator = Evaluator::new(&problem);
 //! let grid = design::sweep(&evaluator, &|_| {});

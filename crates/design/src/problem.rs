@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use aero::{AeroTable, TableAxes};
+use aero::{AeroTable, NoseWaveDrag, TableAxes};
 use atmosphere::Us76;
 use dynamics::Earth;
 use dynamics::flight::{Flight, FlightOptions, Launch, StopAt, Vehicle};
@@ -131,8 +131,14 @@ impl DesignSpace {
 /// Where the aerodynamic tables come from.
 #[derive(Debug, Clone)]
 pub enum AeroSource {
-    /// srocket's prediction for each configuration, on these axes.
-    Predicted(TableAxes),
+    /// srocket's prediction for each configuration.
+    Predicted {
+        /// The table axes.
+        axes: TableAxes,
+        /// The supersonic wave drag of blunt-tipped noses (shared by every configuration:
+        /// an [`aero::EulerNoseDrag`] solves each fineness node once).
+        nose_flow: Arc<dyn NoseWaveDrag>,
+    },
     /// One imported table for every configuration and both phases.
     Imported(Arc<AeroTable>),
 }

@@ -25,7 +25,10 @@ fn problem(space: DesignSpace) -> DesignProblem {
         .unwrap(),
         coefficients: sizing::Coefficients::paper(248.312),
         space,
-        aero: AeroSource::Predicted(aero::TableAxes::paper_default()),
+        aero: AeroSource::Predicted {
+            axes: aero::TableAxes::paper_default(),
+            nose_flow: std::sync::Arc::new(aero::EulerNoseDrag::new()),
+        },
     }
 }
 

@@ -31,7 +31,14 @@ impl BadInput {
 /// True when `err` was caused by bad input.
 pub fn is_bad_input(err: &anyhow::Error) -> bool {
     err.chain().any(|e| {
-        e.is::<BadInput>() || e.is::<LoadError>() || e.is::<crate::mission::MissionError>()
+        e.is::<BadInput>()
+            || e.is::<LoadError>()
+            || e.is::<crate::mission::MissionError>()
+            || e.is::<crate::staging::OutputDirError>()
+            || matches!(
+                e.downcast_ref::<output::OutputError>(),
+                Some(output::OutputError::UnsafeTarget { .. })
+            )
     })
 }
 
@@ -146,18 +153,14 @@ pub fn run(args: &RunArgs) -> Result<()> {
             args.mission.display()
         )));
     }
-    // Refuse an unusable output path before the search, not after it.
-    let out_dir = &mission.output.directory;
-    if out_dir.exists() && !out_dir.is_dir() {
-        return Err(bad(anyhow::anyhow!(
-            "output directory {} exists and is not a directory; choose another path",
-            out_dir.display()
-        )));
-    }
+    // Refuse an unusable output path (and take its lock) before the search, not after it.
+    let staging = crate::staging::Staging::begin(
+        &mission.output.directory,
+        &format!("srocket run {}", args.mission.display()),
+    )?;
     let ctx = crate::search::SearchContext::new(mission)?;
     let (grid, mut result) = crate::run::search(&ctx, args.quiet)?;
     let t_out = std::time::Instant::now();
-    let staging = crate::run::Staging::begin(&ctx.mission.output.directory)?;
     crate::run::write_sweep_csv(&staging.dir().join("sweep.csv"), &grid)?;
     crate::outputs::write_all(
         &ctx,
@@ -172,9 +175,10 @@ pub fn run(args: &RunArgs) -> Result<()> {
         "result": &result,
         "mission_text": &ctx.mission.text,
     });
-    let path = staging.dir().join("summary.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&summary)?)
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    output::atomic::write_bytes(
+        staging.dir().join("summary.json"),
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
+    )?;
     let dir = staging.commit()?;
     let mut out = std::io::stdout().lock();
     crate::run::write_optima_table(&mut out, &ctx.mission, &result)?;
@@ -228,7 +232,8 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         d.push("-fly");
         std::path::PathBuf::from(d).join(&name)
     });
-    let staging = crate::run::Staging::begin(&dir)?;
+    let staging =
+        crate::staging::Staging::begin(&dir, &format!("srocket fly {}", args.mission.display()))?;
     crate::outputs::write_flight(&ctx, &prepared, &flight, &name, staging.dir(), true)?;
     output::FlightSink::write(
         &mut output::CsvSink::to_file(staging.dir().join(format!("{name}.csv"))),
@@ -253,9 +258,9 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
         "sun": law.sun_pointing_report(),
         "mission_text": ctx.mission.text,
     });
-    std::fs::write(
+    output::atomic::write_bytes(
         staging.dir().join("summary.json"),
-        serde_json::to_string_pretty(&summary)?,
+        serde_json::to_string_pretty(&summary)?.as_bytes(),
     )?;
     let dir = staging.commit()?;
     let mut out = std::io::stdout().lock();
@@ -280,6 +285,10 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
 /// `srocket aero`.
 pub fn aero(args: &AeroArgs) -> Result<()> {
     let mission = load_mission(&args.mission)?;
+    // only a regular file or a new path is written (checked again when written)
+    for path in args.csv.iter().chain(&args.plot) {
+        output::atomic::check_target(path).map_err(bad)?;
+    }
     let ctx = crate::search::SearchContext::new(mission)?;
     let (table, what, predicted) = match &ctx.mission.vehicle {
         VehicleSpec::Sized(_) => {
@@ -337,7 +346,10 @@ pub fn aero(args: &AeroArgs) -> Result<()> {
         None => writeln!(out, "  imported table (aero.source)")?,
     }
     if let Some(path) = &args.csv {
-        crate::run::write_atomically(path, |mut w| Ok(table.write_csv(&mut w)?))?;
+        output::atomic::write_file(path, |mut w| -> Result<()> {
+            table.write_csv(&mut w)?;
+            Ok(())
+        })?;
         writeln!(out, "table written to {}", path.display())?;
     }
     if let Some(path) = &args.plot {

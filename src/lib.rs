@@ -12,3 +12,4 @@ pub mod outputs;
 pub mod report;
 pub mod run;
 pub mod search;
+pub mod staging;

@@ -4,7 +4,9 @@ use std::path::Path;
 
 use anyhow::{Context as _, Result};
 use dynamics::flight::{Flight, StopAt};
-use output::{FlightRecord, FlightSink, LaunchSite, MapOptimum, McapSink, MicrogravityMap};
+use output::{
+    FlightRecord, FlightSink, LaunchSite, MapOptimum, McapSink, MicrogravityMap, VehicleOutline,
+};
 use rayon::prelude::*;
 
 use crate::mission::LogSelection;
@@ -86,7 +88,6 @@ pub fn record_for<'a>(
     name: &'a str,
     sizing: &'a [(String, String)],
 ) -> FlightRecord<'a> {
-    let (length_m, diameter_m) = vehicle_size(ctx, prepared);
     let launch = &ctx.mission.launch;
     FlightRecord {
         name,
@@ -105,22 +106,32 @@ pub fn record_for<'a>(
             .and_then(|n| n.to_str())
             .unwrap_or("mission.toml"),
         sizing,
-        vehicle_length_m: length_m,
-        vehicle_diameter_m: diameter_m,
+        outline: vehicle_outline(ctx, prepared),
+        earth: ctx.earth,
         guidance: ctx.mission.guidance.name(),
         sun_unit_ecef: sun_unit_ecef(ctx),
     }
 }
 
-fn vehicle_size(ctx: &SearchContext, prepared: &Prepared) -> (f64, f64) {
-    match &prepared.sized {
-        Some(s) => (s.design.length_m, s.design.diameter_m),
-        None => match &ctx.mission.vehicle {
-            crate::mission::VehicleSpec::Explicit(e) => (
-                e.configuration.total_length_m(),
-                e.configuration.reference_diameter_m(),
-            ),
-            crate::mission::VehicleSpec::Sized(_) => (1.0, 0.1),
+/// The outline the writers draw: a sized rocket's l, d and ogive length l_ogive (eq. 1), or
+/// an explicit geometry's overall length, body diameter and nose length.
+fn vehicle_outline(ctx: &SearchContext, prepared: &Prepared) -> VehicleOutline {
+    match (&prepared.sized, &ctx.mission.vehicle) {
+        (Some(s), _) => VehicleOutline {
+            length_m: s.design.length_m,
+            diameter_m: s.design.diameter_m,
+            nose_length_m: s.geometry.ogive_length_m,
+        },
+        (None, crate::mission::VehicleSpec::Explicit(e)) => VehicleOutline {
+            length_m: e.configuration.total_length_m(),
+            diameter_m: e.configuration.reference_diameter_m(),
+            nose_length_m: e.configuration.nose.length_m,
+        },
+        // not reached: a sized vehicle is always prepared with its sizing
+        (None, crate::mission::VehicleSpec::Sized(c)) => VehicleOutline {
+            length_m: 1.0,
+            diameter_m: 0.1,
+            nose_length_m: c.ogive_length_ratio,
         },
     }
 }

@@ -1,7 +1,7 @@
 //! `srocket run`: the design search and everything it leaves behind.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context as _, Result};
@@ -9,108 +9,6 @@ use serde::Serialize;
 
 use crate::mission::{LogSelection, Mission};
 use crate::search::{self, GridPoint, NoOptimum, Optimum, SearchContext};
-
-/// An output directory that appears complete or not at all: everything is written into a
-/// hidden sibling, which replaces the old directory as a whole on [`Staging::commit`]. Dropped
-/// without a commit, the partial directory is removed.
-#[derive(Debug)]
-pub struct Staging {
-    final_dir: PathBuf,
-    tmp_dir: PathBuf,
-    committed: bool,
-}
-
-impl Staging {
-    /// Creates the staging directory next to `final_dir`. An existing `final_dir` must be a
-    /// directory (it is replaced as a whole on commit); anything else is refused as bad input.
-    pub fn begin(final_dir: &Path) -> Result<Self> {
-        if final_dir.exists() && !final_dir.is_dir() {
-            return Err(crate::commands::BadInput(anyhow::anyhow!(
-                "output directory {} exists and is not a directory; choose another path",
-                final_dir.display()
-            ))
-            .into());
-        }
-        let parent = final_dir
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
-        let name = final_dir
-            .file_name()
-            .with_context(|| format!("output directory {} has no name", final_dir.display()))?
-            .to_string_lossy()
-            .to_string();
-        let tmp_dir = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        if tmp_dir.exists() {
-            std::fs::remove_dir_all(&tmp_dir).ok();
-        }
-        std::fs::create_dir(&tmp_dir)
-            .with_context(|| format!("cannot create {}", tmp_dir.display()))?;
-        Ok(Self {
-            final_dir: final_dir.to_path_buf(),
-            tmp_dir,
-            committed: false,
-        })
-    }
-
-    /// Where to write.
-    pub fn dir(&self) -> &Path {
-        &self.tmp_dir
-    }
-
-    /// Replaces the final directory with the staged one.
-    pub fn commit(mut self) -> Result<PathBuf> {
-        let old = self.final_dir.with_file_name(format!(
-            ".{}.old-{}",
-            self.final_dir.file_name().expect("named").to_string_lossy(),
-            std::process::id()
-        ));
-        if self.final_dir.exists() {
-            std::fs::rename(&self.final_dir, &old).with_context(|| {
-                format!(
-                    "cannot move the previous {} aside",
-                    self.final_dir.display()
-                )
-            })?;
-        }
-        std::fs::rename(&self.tmp_dir, &self.final_dir)
-            .with_context(|| format!("cannot move results into {}", self.final_dir.display()))?;
-        self.committed = true;
-        if old.exists() {
-            std::fs::remove_dir_all(&old)
-                .with_context(|| format!("cannot remove the previous results {}", old.display()))?;
-        }
-        Ok(self.final_dir.clone())
-    }
-}
-
-impl Drop for Staging {
-    fn drop(&mut self) {
-        if !self.committed {
-            std::fs::remove_dir_all(&self.tmp_dir).ok();
-        }
-    }
-}
-
-/// Writes a file through a temporary name in the same directory, renamed when complete.
-pub fn write_atomically(path: &Path, f: impl FnOnce(&mut dyn Write) -> Result<()>) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("cannot create a temporary file in {}", dir.display()))?;
-    {
-        let mut w = std::io::BufWriter::new(tmp.as_file_mut());
-        f(&mut w).with_context(|| format!("while writing {}", path.display()))?;
-        w.flush()?;
-    }
-    tmp.persist(path)
-        .with_context(|| format!("cannot rename into {}", path.display()))?;
-    Ok(())
-}
 
 /// Wall-clock time of the phases of a run, s.
 #[derive(Debug, Clone, Copy, Default, Serialize)]
@@ -258,9 +156,11 @@ fn progress_bar(len: u64, quiet: bool, what: &str) -> indicatif::ProgressBar {
 
 /// Writes `sweep.csv`: one row per flown configuration.
 pub fn write_sweep_csv(path: &Path, grid: &[GridPoint]) -> Result<()> {
-    let mut w = std::io::BufWriter::new(
-        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?,
-    );
+    output::atomic::write_file(path, |w| write_sweep_rows(w, grid))
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn write_sweep_rows(w: &mut dyn Write, grid: &[GridPoint]) -> Result<()> {
     writeln!(
         w,
         "length_m,diameter_m,payload_kg,slenderness,volume_m3,liftoff_mass_kg,propellant_kg,thrust_n,burn_time_s,\
@@ -309,7 +209,6 @@ pub fn write_sweep_csv(path: &Path, grid: &[GridPoint]) -> Result<()> {
             }
         }
     }
-    w.flush()?;
     Ok(())
 }
 

@@ -14,6 +14,17 @@ pub enum OutputError {
         #[source]
         source: std::io::Error,
     },
+    /// The path to be written exists and is not a regular file (a symbolic link, directory,
+    /// FIFO, socket or device node): refused and left untouched.
+    #[error(
+        "refusing to write {path}: it is {found}; srocket writes only regular files or new paths"
+    )]
+    UnsafeTarget {
+        /// The path.
+        path: PathBuf,
+        /// What is there ("a symbolic link", "a FIFO", ...).
+        found: &'static str,
+    },
     /// The MCAP writer failed.
     #[error("MCAP error writing {path}: {source}")]
     Mcap {
@@ -71,7 +82,8 @@ pub enum OutputError {
 }
 
 impl OutputError {
-    pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+    /// An I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Self::Io {
             path: path.into(),
             source,

@@ -1,7 +1,8 @@
 //! srocket's output sinks: MCAP logs that open well in Foxglove, SVG plots and CSV.
 //!
 //! Every writer takes a [`FlightRecord`]: one flown trajectory plus what is needed to present it
-//! (launch epoch and site, the mission file, the sizing, the vehicle's size, the guidance law).
+//! (launch epoch and site, the mission file, the sizing, the vehicle's outline, the Earth, the
+//! guidance law).
 //! Writers implement [`FlightSink`] (the idea of ripgrep's `Sink`: the producer does not know where
 //! its output goes):
 //!
@@ -11,8 +12,10 @@
 //! - [`CsvSink`]: one row per sample or event;
 //! - [`MemorySink`]: keeps owned copies, for tests.
 //!
-//! Files are written under a temporary name in the target directory and renamed when complete,
-//! so that a failed write never leaves a file that looks finished.
+//! Every file goes through the one atomic writer, [`atomic`]: written under a temporary name in
+//! the target directory, forced to disk and renamed when complete (the directory forced to disk
+//! after), so that a failed write never leaves a file that looks finished; only regular files
+//! or new paths are ever replaced, and files are created 0644.
 //!
 //! The [`plot`] module draws SVG figures: the state and control histories of one flight, the
 //! microgravity map over (l, d^2) and a drag curve.
@@ -27,7 +30,7 @@
 //! ```
 #![deny(missing_docs)]
 
-mod atomic;
+pub mod atomic;
 pub mod contour;
 mod csv_sink;
 mod error;
@@ -45,7 +48,7 @@ pub use finite::{FiniteGuard, NonFinitePolicy};
 pub use mcap_sink::{McapOptions, McapSink, McapWriteSummary, write_mcap};
 pub use memory::{MemorySink, OwnedFlightRecord};
 pub use plot::{MapOptimum, MicrogravityMap};
-pub use record::{FlightRecord, LaunchSite, TimelineItem, timeline};
+pub use record::{FlightRecord, LaunchSite, TimelineItem, VehicleOutline, timeline};
 
 /// Somewhere a finished flight can be written (an MCAP file, a CSV file, memory).
 pub trait FlightSink {

@@ -21,17 +21,15 @@ use std::collections::BTreeMap;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use dynamics::earth::EARTH_RADIUS_M;
 use dynamics::flight::{EventKind, Phase, Sample};
 use mcap::records::{MessageHeader, Metadata};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::Value;
-use tempfile::NamedTempFile;
 
-use crate::atomic::{persist, temp_for};
+use crate::atomic::AtomicFile;
 use crate::finite::{FiniteGuard, NonFinitePolicy, ensure_no_null};
 use crate::foxglove::{self as fx, Entity, Rgba};
-use crate::geo::{SiteFrame, radius_from_sample_m};
+use crate::geo::SiteFrame;
 use crate::{FlightRecord, FlightSink, OutputError, TimelineItem, timeline};
 
 /// Presentation options of the MCAP writer.
@@ -211,7 +209,7 @@ struct Channels {
 }
 
 struct Out<'p> {
-    writer: mcap::Writer<BufWriter<NamedTempFile>>,
+    writer: mcap::Writer<BufWriter<AtomicFile>>,
     path: &'p Path,
     sequence: BTreeMap<u16, u32>,
     messages: u64,
@@ -265,16 +263,20 @@ pub fn write_mcap(
     options: &McapOptions,
 ) -> Result<McapWriteSummary, OutputError> {
     check_options(options)?;
+    record.outline.validate()?;
     let items = timeline(record.flight)?;
     let mut guard = FiniteGuard::new(options.non_finite)?;
-    let radius_m = items
-        .first()
-        .map(|i| radius_from_sample_m(i.sample()))
-        .unwrap_or(EARTH_RADIUS_M);
-    let site = SiteFrame::new(&record.site, guard.num("earth radius", radius_m)?);
+    let radius_m = record.earth.radius_m;
+    if !(radius_m.is_finite() && radius_m > 0.0) {
+        return Err(OutputError::InvalidInput {
+            what: "earth radius",
+            detail: format!("{radius_m} m must be finite and > 0"),
+        });
+    }
+    let site = SiteFrame::new(&record.site, radius_m);
     let epoch_ns = record.epoch.unix_nanos();
 
-    let temp = temp_for(path)?;
+    let temp = AtomicFile::create(path)?;
     let mcap_err = |source| OutputError::Mcap {
         path: path.to_path_buf(),
         source,
@@ -405,7 +407,7 @@ pub fn write_mcap(
             entities.push(rocket_entity(&mut guard, record, s, options.model_scale)?);
             if let Some(sun) = sun_enu {
                 let mut e = Entity::new("sun_direction", "map", false);
-                let length_m = (5.0 * options.model_scale * record.vehicle_length_m).max(20_000.0);
+                let length_m = (5.0 * options.model_scale * record.outline.length_m).max(20_000.0);
                 e.arrows.push(fx::arrow(
                     &mut guard,
                     &r_enu,
@@ -441,7 +443,7 @@ pub fn write_mcap(
     let temp = buffered
         .into_inner()
         .map_err(|e| OutputError::io(path, e.into_error()))?;
-    persist(temp, path)?;
+    temp.commit()?;
     Ok(McapWriteSummary {
         path: path.to_path_buf(),
         messages,
@@ -582,11 +584,16 @@ fn write_attachment_and_metadata(
         format!("{}", record.site.longitude_rad.to_degrees()),
     );
     put("site_altitude_m", format!("{}", record.site.altitude_m));
-    put("vehicle_length_m", format!("{}", record.vehicle_length_m));
+    put("vehicle_length_m", format!("{}", record.outline.length_m));
     put(
         "vehicle_diameter_m",
-        format!("{}", record.vehicle_diameter_m),
+        format!("{}", record.outline.diameter_m),
     );
+    put(
+        "vehicle_nose_length_m",
+        format!("{}", record.outline.nose_length_m),
+    );
+    put("earth_radius_m", format!("{}", record.earth.radius_m));
     put("apogee_altitude_m", format!("{}", s.apogee_altitude_m));
     put("microgravity_s", format!("{}", s.microgravity_s));
     put("max_q_pa", format!("{}", s.max_q_pa));
@@ -616,17 +623,18 @@ pub(crate) fn event_message(kind: EventKind, s: &Sample) -> String {
     )
 }
 
-/// The rocket as a body cylinder and a nose cone along +x of `base_link`, scaled by `scale`;
-/// after burnout only the ogive (the nose, READING.md item 9) flies on.
+/// The rocket as a body cylinder and a nose cone along +x of `base_link`, scaled by `scale`,
+/// with the record's outline (the nose at its real length); after burnout only the ogive (the
+/// nose, READING.md item 9) flies on.
 fn rocket_entity(
     g: &mut FiniteGuard,
     record: &FlightRecord<'_>,
     s: &Sample,
     scale: f64,
 ) -> Result<Entity, OutputError> {
-    let l = record.vehicle_length_m * scale;
-    let d = record.vehicle_diameter_m * scale;
-    let nose = 0.17 * l; // l_ogive = 0.17 l (READING.md item 2)
+    let l = record.outline.length_m * scale;
+    let d = record.outline.diameter_m * scale;
+    let nose = record.outline.nose_length_m * scale;
     // the cylinder primitive's axis is z; turn z onto the body's x (the nose direction)
     let z_to_x = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2);
     let mut e = Entity::new("rocket", "base_link", true);

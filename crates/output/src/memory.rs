@@ -1,10 +1,10 @@
 //! An in-memory sink, for tests.
 
-use dynamics::Epoch;
 use dynamics::flight::Flight;
+use dynamics::{Earth, Epoch};
 use nalgebra::Vector3;
 
-use crate::{FlightRecord, FlightSink, LaunchSite, OutputError, timeline};
+use crate::{FlightRecord, FlightSink, LaunchSite, OutputError, VehicleOutline, timeline};
 
 /// An owned copy of a [`FlightRecord`].
 #[derive(Debug, Clone)]
@@ -23,10 +23,10 @@ pub struct OwnedFlightRecord {
     pub mission_file_name: String,
     /// Sizing pairs, in order.
     pub sizing: Vec<(String, String)>,
-    /// Vehicle length, m.
-    pub vehicle_length_m: f64,
-    /// Vehicle diameter, m.
-    pub vehicle_diameter_m: f64,
+    /// Vehicle outline.
+    pub outline: VehicleOutline,
+    /// The Earth.
+    pub earth: Earth,
     /// Guidance law.
     pub guidance: String,
     /// Sun unit vector at launch, ECEF.
@@ -44,8 +44,8 @@ impl OwnedFlightRecord {
             mission_text: r.mission_text.to_string(),
             mission_file_name: r.mission_file_name.to_string(),
             sizing: r.sizing.to_vec(),
-            vehicle_length_m: r.vehicle_length_m,
-            vehicle_diameter_m: r.vehicle_diameter_m,
+            outline: r.outline,
+            earth: r.earth,
             guidance: r.guidance.to_string(),
             sun_unit_ecef: r.sun_unit_ecef,
         }
@@ -61,8 +61,8 @@ impl OwnedFlightRecord {
             mission_text: &self.mission_text,
             mission_file_name: &self.mission_file_name,
             sizing: &self.sizing,
-            vehicle_length_m: self.vehicle_length_m,
-            vehicle_diameter_m: self.vehicle_diameter_m,
+            outline: self.outline,
+            earth: self.earth,
             guidance: &self.guidance,
             sun_unit_ecef: self.sun_unit_ecef,
         }

@@ -223,8 +223,8 @@ pub fn plot_flight(path: impl AsRef<Path>, record: &FlightRecord<'_>) -> Result<
             "{}: guidance {}, l = {:.2} m, d = {:.2} m, microgravity {:.1} s, apogee {:.1} km",
             record.name,
             record.guidance,
-            record.vehicle_length_m,
-            record.vehicle_diameter_m,
+            record.outline.length_m,
+            record.outline.diameter_m,
             record.flight.summary.microgravity_s,
             record.flight.summary.apogee_altitude_m / 1000.0
         );

@@ -1,7 +1,7 @@
 //! What a sink is given: one flight and its context.
 
-use dynamics::Epoch;
 use dynamics::flight::{Flight, FlightEvent, Sample};
+use dynamics::{Earth, Epoch};
 use nalgebra::Vector3;
 
 use crate::OutputError;
@@ -15,6 +15,41 @@ pub struct LaunchSite {
     pub longitude_rad: f64,
     /// Altitude above the reference sphere, m.
     pub altitude_m: f64,
+}
+
+/// The vehicle's outline, as the writers draw it: a cylinder of the reference diameter with
+/// the nose at its front.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleOutline {
+    /// Overall length, nose tip to base, m (l of a sized rocket).
+    pub length_m: f64,
+    /// Reference (body) diameter, m (d of a sized rocket).
+    pub diameter_m: f64,
+    /// Length of the nose, m (the ogive length l_ogive of a sized rocket, paper eq. 1; the
+    /// nose of an explicit geometry).
+    pub nose_length_m: f64,
+}
+
+impl VehicleOutline {
+    /// Checks that every length is finite and positive and the nose no longer than the whole.
+    pub fn validate(&self) -> Result<(), OutputError> {
+        let ok = |x: f64| x.is_finite() && x > 0.0;
+        if !(ok(self.length_m)
+            && ok(self.diameter_m)
+            && ok(self.nose_length_m)
+            && self.nose_length_m <= self.length_m)
+        {
+            return Err(OutputError::InvalidInput {
+                what: "vehicle outline",
+                detail: format!(
+                    "length {} m, diameter {} m, nose {} m: each must be finite and > 0, \
+                     the nose no longer than the vehicle",
+                    self.length_m, self.diameter_m, self.nose_length_m
+                ),
+            });
+        }
+        Ok(())
+    }
 }
 
 /// One flight with what the writers need to present it.
@@ -34,10 +69,10 @@ pub struct FlightRecord<'a> {
     pub mission_file_name: &'a str,
     /// Sizing results as ordered (key, value) pairs (MCAP metadata "sizing").
     pub sizing: &'a [(String, String)],
-    /// Vehicle length l, m (for the 3D model).
-    pub vehicle_length_m: f64,
-    /// Vehicle diameter d, m (for the 3D model).
-    pub vehicle_diameter_m: f64,
+    /// The vehicle's outline (the 3D model, plot titles, metadata).
+    pub outline: VehicleOutline,
+    /// The Earth the flight was flown over (the reference sphere of the scene's frames).
+    pub earth: Earth,
     /// Name of the guidance law.
     pub guidance: &'a str,
     /// Unit vector towards the Sun at the launch epoch, ECEF components (sun-pointing flights).

@@ -227,8 +227,12 @@ pub fn record<'a>(flight: &'a Flight, sizing: &'a [(String, String)]) -> FlightR
         mission_text: MISSION_TEXT,
         mission_file_name: "m50-10min.toml",
         sizing,
-        vehicle_length_m: 7.29,
-        vehicle_diameter_m: 0.36,
+        outline: output::VehicleOutline {
+            length_m: 7.29,
+            diameter_m: 0.36,
+            nose_length_m: 0.17 * 7.29,
+        },
+        earth: dynamics::Earth::SPHERICAL,
         guidance: "sun-pointing",
         sun_unit_ecef: Some(sun_ecef),
     }

@@ -107,7 +107,16 @@ impl Staging {
              srocket may replace this directory as a whole on a later run into it.\n",
             env!("CARGO_PKG_VERSION")
         );
-        output::atomic::write_bytes(staging.tmp_dir.join(MARKER), marker.as_bytes())?;
+        // Written in place, not through the atomic writer: the directory is private until the
+        // commit, and a staging directory killed at any moment must hold either nothing or
+        // the marker (a temporary file of its own would be neither, and would be left forever).
+        let marker_path = staging.tmp_dir.join(MARKER);
+        File::create_new(&marker_path)
+            .and_then(|mut f| {
+                std::io::Write::write_all(&mut f, marker.as_bytes())?;
+                f.sync_all()
+            })
+            .with_context(|| format!("cannot write {}", marker_path.display()))?;
         Ok(staging)
     }
 
@@ -405,5 +414,70 @@ fn same_file(file: &File, path: &Path) -> bool {
     {
         let _ = (file, path);
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn staged(final_dir: &Path, text: &str) -> Staging {
+        let s = Staging::begin(final_dir, "staging unit test").unwrap();
+        std::fs::write(s.dir().join("result.txt"), text).unwrap();
+        s
+    }
+
+    #[test]
+    fn the_fallback_commit_replaces_a_marked_directory() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("out");
+        staged(&out, "first").commit().unwrap();
+        let mut second = staged(&out, "second");
+        second.commit_by_two_renames().unwrap();
+        drop(second);
+        assert_eq!(
+            std::fs::read_to_string(out.join("result.txt")).unwrap(),
+            "second"
+        );
+        assert!(out.join(MARKER).is_file());
+        let left: Vec<_> = std::fs::read_dir(tmp.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(left, ["out"], "leftovers beside the directory");
+    }
+
+    #[test]
+    fn the_exchange_commit_replaces_a_marked_directory() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("out");
+        staged(&out, "first").commit().unwrap();
+        staged(&out, "second").commit().unwrap();
+        assert_eq!(
+            std::fs::read_to_string(out.join("result.txt")).unwrap(),
+            "second"
+        );
+        assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn a_foreign_directory_is_refused_before_anything_is_created() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("out");
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("mine.txt"), "mine").unwrap();
+        let err = Staging::begin(&out, "test").unwrap_err();
+        assert!(
+            matches!(
+                err.downcast_ref::<OutputDirError>(),
+                Some(OutputDirError::Foreign(_))
+            ),
+            "{err:#}"
+        );
+        assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);
+        assert_eq!(
+            std::fs::read_to_string(out.join("mine.txt")).unwrap(),
+            "mine"
+        );
     }
 }

@@ -68,6 +68,7 @@ fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, cli_support::McapCon
     assert_eq!(
         entries(dir),
         [
+            ".srocket-output".to_string(), // srocket's mark: it may replace this directory
             format!("{NAME}.csv"),
             format!("{NAME}.mcap"),
             format!("{NAME}.svg"),

@@ -75,7 +75,10 @@ fn optimum_name(payload_kg: f64, target_s: f64) -> String {
 
 /// The files a run of `summary` writes (plots on, MCAP logs of the optima).
 fn expected_files(summary: &Value, payloads: &[f64]) -> BTreeSet<String> {
-    let mut s: BTreeSet<String> = ["summary.json", "sweep.csv"].map(String::from).into();
+    // .srocket-output: srocket's mark, so that a later run may replace the directory
+    let mut s: BTreeSet<String> = [".srocket-output", "summary.json", "sweep.csv"]
+        .map(String::from)
+        .into();
     for m in payloads {
         s.insert(format!("microgravity_map_{m:.0}kg.svg"));
     }

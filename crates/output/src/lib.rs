@@ -41,6 +41,7 @@ mod mcap_sink;
 mod memory;
 pub mod plot;
 mod record;
+mod scene;
 
 pub use csv_sink::CsvSink;
 pub use error::OutputError;

@@ -21,7 +21,7 @@ use std::collections::BTreeMap;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use dynamics::flight::{EventKind, Phase, Sample};
+use dynamics::flight::{EventKind, Sample};
 use mcap::records::{MessageHeader, Metadata};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::Value;
@@ -30,6 +30,7 @@ use crate::atomic::AtomicFile;
 use crate::finite::{FiniteGuard, NonFinitePolicy, ensure_no_null};
 use crate::foxglove::{self as fx, Entity, Rgba};
 use crate::geo::SiteFrame;
+use crate::scene::{level_entity, rocket_entity};
 use crate::{FlightRecord, FlightSink, OutputError, TimelineItem, timeline};
 
 /// Presentation options of the MCAP writer.
@@ -621,109 +622,6 @@ pub(crate) fn event_message(kind: EventKind, s: &Sample) -> String {
         s.speed_m_s,
         s.dynamic_pressure_pa / 1000.0
     )
-}
-
-/// The rocket as a body cylinder and a nose cone along +x of `base_link`, scaled by `scale`,
-/// with the record's outline (the nose at its real length); after burnout only the ogive (the
-/// nose, READING.md item 9) flies on.
-fn rocket_entity(
-    g: &mut FiniteGuard,
-    record: &FlightRecord<'_>,
-    s: &Sample,
-    scale: f64,
-) -> Result<Entity, OutputError> {
-    let l = record.outline.length_m * scale;
-    let d = record.outline.diameter_m * scale;
-    let nose = record.outline.nose_length_m * scale;
-    // the cylinder primitive's axis is z; turn z onto the body's x (the nose direction)
-    let z_to_x = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2);
-    let mut e = Entity::new("rocket", "base_link", true);
-    if s.phase == Phase::Powered {
-        let body = l - nose;
-        e.cylinders.push(fx::cylinder(
-            g,
-            &Vector3::new(-l / 2.0 + body / 2.0, 0.0, 0.0),
-            &z_to_x,
-            &Vector3::new(d, d, body),
-            1.0,
-            1.0,
-            Rgba(0.85, 0.85, 0.9, 1.0),
-        )?);
-    }
-    e.cylinders.push(fx::cylinder(
-        g,
-        &Vector3::new(l / 2.0 - nose / 2.0, 0.0, 0.0),
-        &z_to_x,
-        &Vector3::new(d, d, nose),
-        1.0,
-        0.0,
-        Rgba(0.9, 0.2, 0.15, 1.0),
-    )?);
-    Ok(e)
-}
-
-/// The microgravity level: a translucent cap of the sphere at `altitude_m`, centred on the
-/// site, reaching past the flight's farthest point, and its rim.
-fn level_entity(
-    g: &mut FiniteGuard,
-    site: &SiteFrame,
-    altitude_m: f64,
-    max_angle_rad: f64,
-) -> Result<Entity, OutputError> {
-    const RINGS: usize = 8;
-    const SECTORS: usize = 48;
-    let min_angle = 300_000.0 / site.radius_m; // at least 300 km across the ground
-    let cap = (1.3 * max_angle_rad).max(min_angle).min(0.5);
-    let mut points = vec![site.shell_point_enu_m(altitude_m, 0.0, 0.0)];
-    for r in 1..=RINGS {
-        let a = cap * r as f64 / RINGS as f64;
-        for k in 0..SECTORS {
-            let az = std::f64::consts::TAU * k as f64 / SECTORS as f64;
-            points.push(site.shell_point_enu_m(altitude_m, a, az));
-        }
-    }
-    let idx = |ring: usize, k: usize| -> u32 {
-        if ring == 0 {
-            0
-        } else {
-            (1 + (ring - 1) * SECTORS + k % SECTORS) as u32
-        }
-    };
-    let mut indices = Vec::new();
-    for k in 0..SECTORS {
-        indices.extend([idx(0, 0), idx(1, k), idx(1, k + 1)]);
-    }
-    for r in 1..RINGS {
-        for k in 0..SECTORS {
-            let (a, b, c, d) = (idx(r, k), idx(r, k + 1), idx(r + 1, k), idx(r + 1, k + 1));
-            indices.extend([a, c, b, b, c, d]);
-        }
-    }
-    let rim: Vec<_> = (0..SECTORS)
-        .map(|k| points[idx(RINGS, k) as usize])
-        .collect();
-    let mut e = Entity::new("microgravity_level", "map", false);
-    e.triangles.push(fx::triangles(
-        g,
-        &points,
-        &indices,
-        Rgba(0.2, 0.5, 1.0, 0.15),
-    )?);
-    e.lines.push(fx::line(
-        g,
-        fx::LINE_LOOP,
-        &rim,
-        1.5,
-        Rgba(0.3, 0.6, 1.0, 0.8),
-    )?);
-    e.texts.push(fx::text(
-        g,
-        &points[0],
-        &format!("{:.0} km", altitude_m / 1000.0),
-        14.0,
-        Rgba(0.5, 0.75, 1.0, 1.0),
-    )?);
-    Ok(e)
 }
 
 #[cfg(test)]

@@ -551,3 +551,62 @@ fn verify_the_mcap_model_of_an_explicit_vehicle_has_its_real_nose() {
     }
     assert!(checked > 0, "no rocket entity in /rocket/scene");
 }
+
+/// A small tmpfs mounted for one test, unmounted when dropped.
+struct SmallDisk(PathBuf);
+
+impl SmallDisk {
+    /// `size` of tmpfs at `at`, or `None` where mounting is not allowed (not root, or a
+    /// container without the capability).
+    fn mount(at: &Path, size: &str) -> Option<Self> {
+        std::fs::create_dir(at).unwrap();
+        let ok = Command::new("mount")
+            .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
+            .arg(at)
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        ok.then(|| Self(at.to_path_buf()))
+    }
+}
+
+impl Drop for SmallDisk {
+    fn drop(&mut self) {
+        let _ = Command::new("umount").arg(&self.0).status();
+    }
+}
+
+#[test]
+fn verify_a_full_disk_fails_the_run_and_keeps_the_old_results() {
+    let tmp = tempfile::tempdir().unwrap();
+    // a fly directory is about 11 MB: it cannot fit in 1 MB
+    let Some(disk) = SmallDisk::mount(&tmp.path().join("disk"), "1m") else {
+        eprintln!("note: cannot mount a tmpfs here; the full-disk case is skipped");
+        return;
+    };
+    let out = disk.0.join("res");
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join(MARKER), "srocket 0.1.0\n").unwrap();
+    std::fs::write(out.join("summary.json"), "{\"old\": true}").unwrap();
+    let r = fly_into(tmp.path(), &out);
+    r.expect_code(1, "fly onto a full disk");
+    assert!(
+        r.stderr.contains("No space left on device"),
+        "the reason: {}",
+        r.stderr
+    );
+    assert_eq!(
+        entries(&out),
+        [MARKER, "summary.json"],
+        "the old results changed"
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("summary.json")).unwrap(),
+        "{\"old\": true}"
+    );
+    assert_eq!(
+        entries(&disk.0),
+        ["res"],
+        "the failed run left files on the disk"
+    );
+}

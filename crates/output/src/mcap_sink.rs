@@ -21,17 +21,16 @@ use std::collections::BTreeMap;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use dynamics::earth::EARTH_RADIUS_M;
-use dynamics::flight::{EventKind, Phase, Sample};
+use dynamics::flight::{EventKind, Sample};
 use mcap::records::{MessageHeader, Metadata};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::Value;
-use tempfile::NamedTempFile;
 
-use crate::atomic::{persist, temp_for};
+use crate::atomic::AtomicFile;
 use crate::finite::{FiniteGuard, NonFinitePolicy, ensure_no_null};
 use crate::foxglove::{self as fx, Entity, Rgba};
-use crate::geo::{SiteFrame, radius_from_sample_m};
+use crate::geo::SiteFrame;
+use crate::scene::{level_entity, rocket_entity};
 use crate::{FlightRecord, FlightSink, OutputError, TimelineItem, timeline};
 
 /// Presentation options of the MCAP writer.
@@ -211,7 +210,7 @@ struct Channels {
 }
 
 struct Out<'p> {
-    writer: mcap::Writer<BufWriter<NamedTempFile>>,
+    writer: mcap::Writer<BufWriter<AtomicFile>>,
     path: &'p Path,
     sequence: BTreeMap<u16, u32>,
     messages: u64,
@@ -265,16 +264,20 @@ pub fn write_mcap(
     options: &McapOptions,
 ) -> Result<McapWriteSummary, OutputError> {
     check_options(options)?;
+    record.outline.validate()?;
     let items = timeline(record.flight)?;
     let mut guard = FiniteGuard::new(options.non_finite)?;
-    let radius_m = items
-        .first()
-        .map(|i| radius_from_sample_m(i.sample()))
-        .unwrap_or(EARTH_RADIUS_M);
-    let site = SiteFrame::new(&record.site, guard.num("earth radius", radius_m)?);
+    let radius_m = record.earth.radius_m;
+    if !(radius_m.is_finite() && radius_m > 0.0) {
+        return Err(OutputError::InvalidInput {
+            what: "earth radius",
+            detail: format!("{radius_m} m must be finite and > 0"),
+        });
+    }
+    let site = SiteFrame::new(&record.site, radius_m);
     let epoch_ns = record.epoch.unix_nanos();
 
-    let temp = temp_for(path)?;
+    let temp = AtomicFile::create(path)?;
     let mcap_err = |source| OutputError::Mcap {
         path: path.to_path_buf(),
         source,
@@ -405,7 +408,7 @@ pub fn write_mcap(
             entities.push(rocket_entity(&mut guard, record, s, options.model_scale)?);
             if let Some(sun) = sun_enu {
                 let mut e = Entity::new("sun_direction", "map", false);
-                let length_m = (5.0 * options.model_scale * record.vehicle_length_m).max(20_000.0);
+                let length_m = (5.0 * options.model_scale * record.outline.length_m).max(20_000.0);
                 e.arrows.push(fx::arrow(
                     &mut guard,
                     &r_enu,
@@ -441,7 +444,7 @@ pub fn write_mcap(
     let temp = buffered
         .into_inner()
         .map_err(|e| OutputError::io(path, e.into_error()))?;
-    persist(temp, path)?;
+    temp.commit()?;
     Ok(McapWriteSummary {
         path: path.to_path_buf(),
         messages,
@@ -582,11 +585,16 @@ fn write_attachment_and_metadata(
         format!("{}", record.site.longitude_rad.to_degrees()),
     );
     put("site_altitude_m", format!("{}", record.site.altitude_m));
-    put("vehicle_length_m", format!("{}", record.vehicle_length_m));
+    put("vehicle_length_m", format!("{}", record.outline.length_m));
     put(
         "vehicle_diameter_m",
-        format!("{}", record.vehicle_diameter_m),
+        format!("{}", record.outline.diameter_m),
     );
+    put(
+        "vehicle_nose_length_m",
+        format!("{}", record.outline.nose_length_m),
+    );
+    put("earth_radius_m", format!("{}", record.earth.radius_m));
     put("apogee_altitude_m", format!("{}", s.apogee_altitude_m));
     put("microgravity_s", format!("{}", s.microgravity_s));
     put("max_q_pa", format!("{}", s.max_q_pa));
@@ -614,108 +622,6 @@ pub(crate) fn event_message(kind: EventKind, s: &Sample) -> String {
         s.speed_m_s,
         s.dynamic_pressure_pa / 1000.0
     )
-}
-
-/// The rocket as a body cylinder and a nose cone along +x of `base_link`, scaled by `scale`;
-/// after burnout only the ogive (the nose, READING.md item 9) flies on.
-fn rocket_entity(
-    g: &mut FiniteGuard,
-    record: &FlightRecord<'_>,
-    s: &Sample,
-    scale: f64,
-) -> Result<Entity, OutputError> {
-    let l = record.vehicle_length_m * scale;
-    let d = record.vehicle_diameter_m * scale;
-    let nose = 0.17 * l; // l_ogive = 0.17 l (READING.md item 2)
-    // the cylinder primitive's axis is z; turn z onto the body's x (the nose direction)
-    let z_to_x = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2);
-    let mut e = Entity::new("rocket", "base_link", true);
-    if s.phase == Phase::Powered {
-        let body = l - nose;
-        e.cylinders.push(fx::cylinder(
-            g,
-            &Vector3::new(-l / 2.0 + body / 2.0, 0.0, 0.0),
-            &z_to_x,
-            &Vector3::new(d, d, body),
-            1.0,
-            1.0,
-            Rgba(0.85, 0.85, 0.9, 1.0),
-        )?);
-    }
-    e.cylinders.push(fx::cylinder(
-        g,
-        &Vector3::new(l / 2.0 - nose / 2.0, 0.0, 0.0),
-        &z_to_x,
-        &Vector3::new(d, d, nose),
-        1.0,
-        0.0,
-        Rgba(0.9, 0.2, 0.15, 1.0),
-    )?);
-    Ok(e)
-}
-
-/// The microgravity level: a translucent cap of the sphere at `altitude_m`, centred on the
-/// site, reaching past the flight's farthest point, and its rim.
-fn level_entity(
-    g: &mut FiniteGuard,
-    site: &SiteFrame,
-    altitude_m: f64,
-    max_angle_rad: f64,
-) -> Result<Entity, OutputError> {
-    const RINGS: usize = 8;
-    const SECTORS: usize = 48;
-    let min_angle = 300_000.0 / site.radius_m; // at least 300 km across the ground
-    let cap = (1.3 * max_angle_rad).max(min_angle).min(0.5);
-    let mut points = vec![site.shell_point_enu_m(altitude_m, 0.0, 0.0)];
-    for r in 1..=RINGS {
-        let a = cap * r as f64 / RINGS as f64;
-        for k in 0..SECTORS {
-            let az = std::f64::consts::TAU * k as f64 / SECTORS as f64;
-            points.push(site.shell_point_enu_m(altitude_m, a, az));
-        }
-    }
-    let idx = |ring: usize, k: usize| -> u32 {
-        if ring == 0 {
-            0
-        } else {
-            (1 + (ring - 1) * SECTORS + k % SECTORS) as u32
-        }
-    };
-    let mut indices = Vec::new();
-    for k in 0..SECTORS {
-        indices.extend([idx(0, 0), idx(1, k), idx(1, k + 1)]);
-    }
-    for r in 1..RINGS {
-        for k in 0..SECTORS {
-            let (a, b, c, d) = (idx(r, k), idx(r, k + 1), idx(r + 1, k), idx(r + 1, k + 1));
-            indices.extend([a, c, b, b, c, d]);
-        }
-    }
-    let rim: Vec<_> = (0..SECTORS)
-        .map(|k| points[idx(RINGS, k) as usize])
-        .collect();
-    let mut e = Entity::new("microgravity_level", "map", false);
-    e.triangles.push(fx::triangles(
-        g,
-        &points,
-        &indices,
-        Rgba(0.2, 0.5, 1.0, 0.15),
-    )?);
-    e.lines.push(fx::line(
-        g,
-        fx::LINE_LOOP,
-        &rim,
-        1.5,
-        Rgba(0.3, 0.6, 1.0, 0.8),
-    )?);
-    e.texts.push(fx::text(
-        g,
-        &points[0],
-        &format!("{:.0} km", altitude_m / 1000.0),
-        14.0,
-        Rgba(0.5, 0.75, 1.0, 1.0),
-    )?);
-    Ok(e)
 }
 
 #[cfg(test)]

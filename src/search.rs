@@ -453,7 +453,7 @@ pub struct NoOptimum {
 }
 
 /// Brent's root finder on [a, b] (f(a), f(b) of opposite signs) to `tol` in x, for a
-/// fallible function: the integrator crate's [`ode::root::brent_after`], stopped at the first
+/// fallible function: the integrator crate's [`numeric::root::brent_after`], stopped at the first
 /// error.
 fn brent(
     mut f: impl FnMut(f64) -> Result<f64>,
@@ -470,7 +470,7 @@ fn brent(
         return Ok(b);
     }
     let mut error = None;
-    let root = ode::root::brent_after(
+    let root = numeric::root::brent_after(
         |x| match f(x) {
             Ok(v) => v,
             Err(e) => {

@@ -9,9 +9,11 @@
 //!
 //! Events are continuous functions `g(t, y)`; after every accepted step their sign at the step
 //! end is compared with the sign at the step start, and a crossing in the requested direction is
-//! located on the dense output with Brent's method. The handler then stops, continues, or resets
+//! located on the dense output with Brent's method (the [`numeric`] crate). The handler then stops, continues, or resets
 //! the state (the integration restarts there with a fresh first stage, so discontinuities only
-//! ever fall on step boundaries).
+//! ever fall on step boundaries). An event may carry a tag of any type (what it means to the
+//! caller), copied into the record of every crossing: [`Event::tagged`] and
+//! [`Dopri5::integrate_tagged`].
 //!
 //! ```
 //! use ode::{Dopri5, Direction, Event, EventAction, Options, StopReason, Vector};
@@ -29,7 +31,6 @@
 #![deny(missing_docs)]
 
 mod dense;
-pub mod root;
 mod stepper;
 mod tableau;
 
@@ -230,8 +231,10 @@ pub type EventFn<'a, const N: usize> = Box<dyn FnMut(f64, &Vector<N>) -> f64 + '
 /// A boxed event handler: called at the located crossing with `(t, y)`, says what to do.
 pub type EventHandler<'a, const N: usize> = Box<dyn FnMut(f64, &Vector<N>) -> EventAction<N> + 'a>;
 
-/// A continuous event function g(t, y) with a crossing direction and a handler.
-pub struct Event<'a, const N: usize> {
+/// A continuous event function g(t, y) with a crossing direction, a handler and a tag `T`: what
+/// the event means to the caller, copied into the [`EventRecord`] of every crossing (`()` for an
+/// untagged event).
+pub struct Event<'a, const N: usize, T = ()> {
     /// Name for reports.
     pub name: &'static str,
     /// Which crossings count.
@@ -240,11 +243,26 @@ pub struct Event<'a, const N: usize> {
     pub g: EventFn<'a, N>,
     /// Called at the located crossing; says what to do.
     pub action: EventHandler<'a, N>,
+    /// What the event means to the caller; copied into its records.
+    pub tag: T,
 }
 
 impl<'a, const N: usize> Event<'a, N> {
-    /// Boxes an event function and its handler.
+    /// Boxes an event function and its handler (an untagged event).
     pub fn new(
+        name: &'static str,
+        direction: Direction,
+        g: impl FnMut(f64, &Vector<N>) -> f64 + 'a,
+        action: impl FnMut(f64, &Vector<N>) -> EventAction<N> + 'a,
+    ) -> Self {
+        Self::tagged((), name, direction, g, action)
+    }
+}
+
+impl<'a, const N: usize, T> Event<'a, N, T> {
+    /// Boxes an event function and its handler, with the tag its records carry.
+    pub fn tagged(
+        tag: T,
         name: &'static str,
         direction: Direction,
         g: impl FnMut(f64, &Vector<N>) -> f64 + 'a,
@@ -255,15 +273,17 @@ impl<'a, const N: usize> Event<'a, N> {
             direction,
             g: Box::new(g),
             action: Box::new(action),
+            tag,
         }
     }
 }
 
-impl<const N: usize> std::fmt::Debug for Event<'_, N> {
+impl<const N: usize, T: std::fmt::Debug> std::fmt::Debug for Event<'_, N, T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Event")
             .field("name", &self.name)
             .field("direction", &self.direction)
+            .field("tag", &self.tag)
             .finish_non_exhaustive()
     }
 }
@@ -289,9 +309,11 @@ impl Direction {
 
 /// An event that fired.
 #[derive(Debug, Clone, PartialEq)]
-pub struct EventRecord<const N: usize> {
+pub struct EventRecord<const N: usize, T = ()> {
     /// Index into the `events` slice passed to `integrate`.
     pub index: usize,
+    /// The event's tag.
+    pub tag: T,
     /// Located time.
     pub t: f64,
     /// State at the located time (before any reset).
@@ -325,7 +347,7 @@ pub enum StopReason {
 
 /// The result of one `integrate` call.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Outcome<const N: usize> {
+pub struct Outcome<const N: usize, T = ()> {
     /// Final time.
     pub t: f64,
     /// Final state.
@@ -333,7 +355,7 @@ pub struct Outcome<const N: usize> {
     /// Why it stopped.
     pub reason: StopReason,
     /// Every event that fired, in time order.
-    pub events: Vec<EventRecord<N>>,
+    pub events: Vec<EventRecord<N, T>>,
     /// Counters for this call.
     pub stats: Stats,
     /// The last accepted step size, a good initial step for a continuation.
@@ -434,6 +456,20 @@ impl<const N: usize> Dopri5<N> {
         events: &mut [Event<'_, N>],
         observer: &mut dyn FnMut(&DenseOutput<N>),
     ) -> Result<Outcome<N>, OdeError> {
+        self.integrate_tagged(system, t0, y0, t_end, events, observer)
+    }
+
+    /// [`Dopri5::integrate`] with tagged events: each [`EventRecord`] carries a clone of the tag
+    /// of the event that fired.
+    pub fn integrate_tagged<S: OdeSystem<N> + ?Sized, T: Clone>(
+        &self,
+        system: &mut S,
+        t0: f64,
+        y0: Vector<N>,
+        t_end: f64,
+        events: &mut [Event<'_, N, T>],
+        observer: &mut dyn FnMut(&DenseOutput<N>),
+    ) -> Result<Outcome<N, T>, OdeError> {
         let mut records = Vec::new();
         if t_end == t0 {
             if let Some(component) = y0.iter().position(|x| !x.is_finite()) {
@@ -497,6 +533,7 @@ impl<const N: usize> Dopri5<N> {
                 };
                 records.push(EventRecord {
                     index: e,
+                    tag: events[e].tag.clone(),
                     t: te,
                     y: ye,
                 });
@@ -567,8 +604,8 @@ impl<const N: usize> Dopri5<N> {
 }
 
 /// Finds the first crossing of `ev.g` in `(ta, tb]` given its values at both ends, on `dense`.
-fn locate<const N: usize>(
-    ev: &mut Event<'_, N>,
+fn locate<const N: usize, T>(
+    ev: &mut Event<'_, N, T>,
     ta: f64,
     ga: f64,
     tb: f64,
@@ -595,7 +632,7 @@ fn locate<const N: usize>(
         return Some(tb);
     }
     let g = &mut ev.g;
-    Some(root::brent_after(
+    Some(numeric::root::brent_after(
         |t| g(t, &dense.eval(t)),
         ta,
         ga,

@@ -431,6 +431,49 @@ fn several_events_in_one_step_are_handled_in_time_order() {
     assert_eq!(out.reason, StopReason::Event(1));
 }
 
+/// What the events of `tagged_events_carry_their_payload` mean.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mark {
+    Third,
+    TwoThirds { stop: bool },
+}
+
+#[test]
+fn tagged_events_carry_their_payload_into_the_records() {
+    let solver = Dopri5::new(Options::<1>::new(1e-9, 1e-9)).unwrap();
+    let mut f = |_t: f64, _y: &Vector<1>| Vector::<1>::new(1.0);
+    let mut events = [
+        Event::tagged(
+            Mark::TwoThirds { stop: true },
+            "2/3",
+            Direction::Rising,
+            |_t, y: &Vector<1>| y[0] - 2.0 / 3.0,
+            |_t, _y| EventAction::Stop,
+        ),
+        Event::tagged(
+            Mark::Third,
+            "1/3",
+            Direction::Rising,
+            |_t, y: &Vector<1>| y[0] - 1.0 / 3.0,
+            |_t, _y| EventAction::Continue,
+        ),
+    ];
+    let out = solver
+        .integrate_tagged(
+            &mut f,
+            0.0,
+            Vector::<1>::new(0.0),
+            1.0,
+            &mut events,
+            &mut |_d: &DenseOutput<1>| {},
+        )
+        .unwrap();
+    let tags: Vec<Mark> = out.events.iter().map(|e| e.tag).collect();
+    assert_eq!(tags, [Mark::Third, Mark::TwoThirds { stop: true }]);
+    assert_eq!(out.events[1].index, 0);
+    assert_eq!(out.reason, StopReason::Event(0));
+}
+
 #[test]
 fn reset_bouncing_ball() {
     bouncing_ball(Direction::Falling);

@@ -1,4 +1,4 @@
-//! Root location for event functions on the dense output.
+//! Roots of a function of one variable on a bracket: Brent's method and bisection.
 
 /// Brent's method (R. P. Brent, *Algorithms for Minimization without Derivatives*, 1973, ch. 4;
 /// the ZEROIN formulation of Forsythe, Malcolm and Moler, *Computer Methods for Mathematical
@@ -90,6 +90,77 @@ pub fn brent_after<F: FnMut(f64) -> f64>(
     }
 }
 
+/// [`brent_after`] for a fallible function, as the design search uses it: returns `a` if
+/// `fa == 0` and `b` if `fb == 0` without evaluating `f`; otherwise `f(a) = fa` and `f(b) = fb`
+/// must have opposite signs. The first error ends the iteration (it is passed to Brent as a
+/// zero, which stops it at once) and is returned.
+pub fn try_brent_after<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    tol: f64,
+) -> Result<f64, E> {
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    let mut error = None;
+    let root = brent_after(
+        |x| match f(x) {
+            Ok(v) => v,
+            Err(e) => {
+                error.get_or_insert(e);
+                0.0
+            }
+        },
+        a,
+        fa,
+        b,
+        fb,
+        tol,
+    );
+    match error {
+        Some(e) => Err(e),
+        None => Ok(root),
+    }
+}
+
+/// Bisection of the bracket `[a, b]` (a < b) of a monotone predicate that is false at `a` and
+/// true at `b`: halves it while `b - a > tol` and returns its upper end, the smallest examined
+/// point where `holds` is true (so the answer always satisfies the predicate). The midpoint is
+/// `0.5 (a + b)`; each halving costs one evaluation.
+pub fn bisect_threshold(mut holds: impl FnMut(f64) -> bool, a: f64, b: f64, tol: f64) -> f64 {
+    let result: Result<f64, std::convert::Infallible> =
+        try_bisect_threshold(|x| Ok(holds(x)), a, b, tol);
+    match result {
+        Ok(x) => x,
+        Err(never) => match never {},
+    }
+}
+
+/// [`bisect_threshold`] for a fallible predicate; the first error ends the search.
+pub fn try_bisect_threshold<E>(
+    mut holds: impl FnMut(f64) -> Result<bool, E>,
+    a: f64,
+    b: f64,
+    tol: f64,
+) -> Result<f64, E> {
+    let (mut a, mut b) = (a, b);
+    while b - a > tol {
+        let m = 0.5 * (a + b);
+        if holds(m)? {
+            b = m;
+        } else {
+            a = m;
+        }
+    }
+    Ok(b)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,5 +212,70 @@ mod tests {
             n < 20,
             "Brent should converge superlinearly, took {n} evaluations"
         );
+    }
+
+    #[test]
+    fn try_brent_finds_the_wallis_cubic_and_stops_at_the_first_error() {
+        let f = |x: f64| Ok::<f64, String>(x * x * x - 2.0 * x - 5.0);
+        let r = try_brent_after(f, 2.0, -1.0, 3.0, 16.0, 1e-12).unwrap();
+        // The classic root 2.0945514815423265 (Wallis).
+        let expected = 2.094_551_481_542_326_5;
+        assert!((r - expected).abs() < 1e-11, "expected {expected}, got {r}");
+        // A zero at an end is returned without evaluating f.
+        let mut calls = 0;
+        let r = try_brent_after(
+            |_| {
+                calls += 1;
+                Ok::<f64, String>(1.0)
+            },
+            2.0,
+            0.0,
+            3.0,
+            1.0,
+            1e-12,
+        );
+        assert_eq!((r, calls), (Ok(2.0), 0));
+        let mut calls = 0;
+        let r = try_brent_after(
+            |x| {
+                calls += 1;
+                if calls == 1 {
+                    Err(format!("failed at {x}"))
+                } else {
+                    Ok(x - 2.5)
+                }
+            },
+            2.0,
+            -0.5,
+            3.0,
+            0.5,
+            1e-12,
+        );
+        assert!(r.is_err() && calls == 1, "{r:?} after {calls} calls");
+    }
+
+    #[test]
+    fn bisection_returns_the_true_end_of_a_bracket_narrower_than_tol() {
+        let threshold = 0.123_456_789;
+        let mut calls = 0;
+        let x = bisect_threshold(
+            |x| {
+                calls += 1;
+                x >= threshold
+            },
+            0.0,
+            1.0,
+            1e-6,
+        );
+        assert!(
+            x >= threshold && x - threshold <= 1e-6,
+            "expected within 1e-6 above {threshold}, got {x}"
+        );
+        // 2^-20 < 1e-6 <= 2^-19: twenty halvings.
+        assert_eq!(calls, 20, "halvings");
+        let r: Result<f64, &str> = try_bisect_threshold(|_| Err("no"), 0.0, 1.0, 1e-6);
+        assert_eq!(r, Err("no"));
+        // Already narrow: no evaluation, the upper end.
+        assert_eq!(bisect_threshold(|_| unreachable!(), 0.0, 1e-9, 1e-6), 1e-9);
     }
 }

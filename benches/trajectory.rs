@@ -2,7 +2,7 @@
 //! right-hand-side evaluation (Cartesian and eq. 22, with and without aerodynamics), and one
 //! full Malindi flight of the paper's (m_U = 50 kg, 10 min) rocket, l = 7.29 m, d = 0.36 m
 //! (Table 5), ascent and coast to the 100 km down-crossing, at the paper's tolerances
-//! (FlightOptions::paper(): rtol 1e-9).
+//! (FlightModel::paper(): rtol 1e-9).
 //!
 //! Sizing as READING.md items 4-5 read eq. (6)-(12): V_body = pi d^2/4 (0.83 l),
 //! m0 = C_m0 V_body + m_U + m_aux (C_m0 = 1092.3 kg/m^3, m_U = m_aux = 50 kg),
@@ -14,7 +14,9 @@ use std::sync::Arc;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dynamics::atmosphere::Us76;
 use dynamics::earth::STANDARD_GRAVITY_M_S2;
-use dynamics::flight::{FlightOptions, FlightRhs, Formulation, Launch, Motor, Phase, Vehicle, fly};
+use dynamics::flight::{
+    FlightModel, FlightRhs, Formulation, Launch, Motor, Phase, Recording, Vehicle, fly,
+};
 use dynamics::frames::{Dcm, SphericalState, dcm_ecef_from_eci};
 use dynamics::ode::OdeSystem;
 use dynamics::{AeroModel, Earth, Epoch, FixedInertialAttitude};
@@ -117,9 +119,9 @@ fn bench_trajectory(c: &mut Criterion) {
         ("cartesian", Formulation::Cartesian),
         ("spherical_eq22", Formulation::Spherical),
     ] {
-        let options = FlightOptions {
+        let options = FlightModel {
             formulation,
-            ..FlightOptions::paper()
+            ..FlightModel::paper()
         };
         let mut rhs = FlightRhs::new(
             &earth,
@@ -141,8 +143,18 @@ fn bench_trajectory(c: &mut Criterion) {
         });
     }
 
-    let paper = FlightOptions::paper();
-    let f = fly(&earth, &atmosphere, &launch, &vacuum, &law, &paper).unwrap();
+    let paper = FlightModel::paper();
+    let events_only = Recording::default();
+    let f = fly(
+        &earth,
+        &atmosphere,
+        &launch,
+        &vacuum,
+        &law,
+        &paper,
+        &events_only,
+    )
+    .unwrap();
     eprintln!(
         "malindi vacuum: apogee {:.1} km, microgravity {:.1} s, {} steps, {} RHS evaluations",
         f.summary.apogee_altitude_m / 1e3,
@@ -159,13 +171,14 @@ fn bench_trajectory(c: &mut Criterion) {
                 black_box(&vacuum),
                 &law,
                 &paper,
+                &events_only,
             )
             .unwrap()
         })
     });
-    let spherical = FlightOptions {
+    let spherical = FlightModel {
         formulation: Formulation::Spherical,
-        ..FlightOptions::paper()
+        ..FlightModel::paper()
     };
     c.bench_function("trajectory/malindi_vacuum_to_100km_down_eq22", |b| {
         b.iter(|| {
@@ -176,11 +189,21 @@ fn bench_trajectory(c: &mut Criterion) {
                 black_box(&vacuum),
                 &law,
                 &spherical,
+                &events_only,
             )
             .unwrap()
         })
     });
-    let f = fly(&earth, &atmosphere, &launch, &with_aero, &law, &paper).unwrap();
+    let f = fly(
+        &earth,
+        &atmosphere,
+        &launch,
+        &with_aero,
+        &law,
+        &paper,
+        &events_only,
+    )
+    .unwrap();
     eprintln!(
         "malindi simple aero: apogee {:.1} km, microgravity {:.1} s, max Q {:.0} Pa, {} steps",
         f.summary.apogee_altitude_m / 1e3,
@@ -197,13 +220,14 @@ fn bench_trajectory(c: &mut Criterion) {
                 black_box(&with_aero),
                 &law,
                 &paper,
+                &events_only,
             )
             .unwrap()
         })
     });
-    let sampled = FlightOptions {
+    let sampled = Recording {
         sample_interval_s: Some(1.0),
-        ..FlightOptions::paper()
+        ..Recording::default()
     };
     c.bench_function("trajectory/malindi_simple_aero_samples_1s", |b| {
         b.iter(|| {
@@ -213,6 +237,7 @@ fn bench_trajectory(c: &mut Criterion) {
                 &launch,
                 black_box(&with_aero),
                 &law,
+                &paper,
                 &sampled,
             )
             .unwrap()

@@ -213,7 +213,10 @@ pub fn fly(args: &FlyArgs) -> Result<()> {
     let rate = ctx.mission.output.sample_rate_hz;
     let flight = ctx.fly(
         &prepared,
-        &crate::search::flight_options(&ctx.mission, stop, Some(1.0 / rate)),
+        &dynamics::flight::Recording {
+            stop_at: stop,
+            sample_interval_s: Some(1.0 / rate),
+        },
     )?;
     let name = match &prepared.sized {
         Some(s) => format!(

@@ -5,7 +5,6 @@
 
 pub mod cli;
 pub mod commands;
-pub mod eng;
 pub mod guidance_glue;
 pub mod mission;
 pub mod outputs;

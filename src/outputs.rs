@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use anyhow::{Context as _, Result};
-use dynamics::flight::{Flight, StopAt};
+use dynamics::flight::{Flight, Recording, StopAt};
 use output::{FlightRecord, FlightSink, LaunchSite, MapOptimum, McapSink, MicrogravityMap};
 use rayon::prelude::*;
 
@@ -51,7 +51,10 @@ pub fn fly_sampled(ctx: &SearchContext, prepared: &Prepared) -> Result<Flight> {
     let rate = ctx.mission.output.sample_rate_hz;
     ctx.fly(
         prepared,
-        &search::flight_options(&ctx.mission, StopAt::Impact, Some(1.0 / rate)),
+        &Recording {
+            stop_at: StopAt::Impact,
+            sample_interval_s: Some(1.0 / rate),
+        },
     )
 }
 
@@ -261,7 +264,10 @@ pub fn write_all(
                 let prepared = ctx.prepare_sized(&d, &tables)?;
                 let flight = ctx.fly(
                     &prepared,
-                    &search::flight_options(&ctx.mission, StopAt::Impact, Some(1.0 / rate)),
+                    &Recording {
+                        stop_at: StopAt::Impact,
+                        sample_interval_s: Some(1.0 / rate),
+                    },
                 )?;
                 let name = format!(
                     "l{:.2}_d{:.2}_{:.0}kg",

@@ -20,7 +20,7 @@ use aero::AeroTable;
 use anyhow::{Context as _, Result};
 use atmosphere::Us76;
 use dynamics::Earth;
-use dynamics::flight::{Flight, FlightOptions, Motor, StopAt, Summary, Vehicle};
+use dynamics::flight::{Flight, FlightModel, Motor, Recording, StopAt, Summary, Vehicle};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -87,14 +87,10 @@ impl Evaluation {
     }
 }
 
-/// The flight options of a mission.
-pub fn flight_options(
-    mission: &Mission,
-    stop_at: StopAt,
-    sample_interval_s: Option<f64>,
-) -> FlightOptions {
+/// The flight model (the physics) of a mission.
+pub fn flight_model(mission: &Mission) -> FlightModel {
     let f = &mission.flight;
-    FlightOptions {
+    FlightModel {
         formulation: f.formulation,
         rtol: f.rtol,
         atol_position_m: f.atol_position_m,
@@ -103,8 +99,6 @@ pub fn flight_options(
         aero_ceiling_m: f.aero_ceiling_m,
         microgravity_altitude_m: f.microgravity_altitude_m,
         max_time_s: f.max_time_s,
-        stop_at,
-        sample_interval_s,
         descent_attitude: f.descent_attitude,
     }
 }
@@ -261,8 +255,8 @@ impl SearchContext {
         }
     }
 
-    /// Flies a prepared vehicle with the mission's guidance.
-    pub fn fly(&self, prepared: &Prepared, options: &FlightOptions) -> Result<Flight> {
+    /// Flies a prepared vehicle with the mission's guidance and flight model.
+    pub fn fly(&self, prepared: &Prepared, recording: &Recording) -> Result<Flight> {
         let guidance = guidance_glue::build(&self.mission.guidance, &self.mission.launch)?;
         self.flights.fetch_add(1, Ordering::Relaxed);
         Ok(dynamics::flight::fly(
@@ -271,7 +265,8 @@ impl SearchContext {
             &self.mission.launch,
             &prepared.vehicle,
             &guidance,
-            options,
+            &flight_model(&self.mission),
+            recording,
         )?)
     }
 
@@ -280,7 +275,10 @@ impl SearchContext {
         let prepared = self.prepare_sized(design, tables)?;
         let flight = self.fly(
             &prepared,
-            &flight_options(&self.mission, StopAt::Impact, None),
+            &Recording {
+                stop_at: StopAt::Impact,
+                sample_interval_s: None,
+            },
         )?;
         let sized = prepared.sized.as_ref().expect("sized");
         Ok(self.evaluation(design, sized, &flight))
@@ -340,7 +338,10 @@ impl SearchContext {
         let prepared = self.prepare_sized(&design, &tables)?;
         let flight = self.fly(
             &prepared,
-            &flight_options(&self.mission, StopAt::MicrogravityEnd, None),
+            &Recording {
+                stop_at: StopAt::MicrogravityEnd,
+                sample_interval_s: None,
+            },
         )?;
         Ok(flight.summary.microgravity_s)
     }

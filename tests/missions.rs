@@ -205,12 +205,11 @@ fn an_imported_table_replaces_the_prediction() {
                 let table = ctx.imported.clone().expect("imported table");
                 assert!((table.reference_area_m2() - 0.0201).abs() < 1e-12);
                 let prepared = ctx.prepare_cli(None, None, None).unwrap();
-                let options = srocket::search::flight_options(
-                    &ctx.mission,
-                    dynamics::flight::StopAt::Impact,
-                    None,
-                );
-                let flight = ctx.fly(&prepared, &options).unwrap();
+                let recording = dynamics::flight::Recording {
+                    stop_at: dynamics::flight::StopAt::Impact,
+                    sample_interval_s: None,
+                };
+                let flight = ctx.fly(&prepared, &recording).unwrap();
                 assert!(
                     flight.summary.apogee_altitude_m > 1000.0,
                     "{:?}",

@@ -4,9 +4,9 @@
 
 use std::path::Path;
 
-use dynamics::flight::{EventKind, StopAt};
+use dynamics::flight::{EventKind, Recording, StopAt};
 use srocket::mission::Mission;
-use srocket::search::{SearchContext, flight_options};
+use srocket::search::SearchContext;
 
 fn close(what: &str, actual: f64, expected: f64, tol: f64) {
     assert!(
@@ -25,7 +25,10 @@ fn regress_near_radial_7_29_by_0_3645_with_50_kg() {
     let flight = ctx
         .fly(
             &prepared,
-            &flight_options(&ctx.mission, StopAt::Impact, None),
+            &Recording {
+                stop_at: StopAt::Impact,
+                sample_interval_s: None,
+            },
         )
         .unwrap();
     let s = &flight.summary;

@@ -1029,7 +1029,7 @@ impl Validator<'_> {
                     return None;
                 };
                 let eng_path = path.parent().unwrap_or(Path::new(".")).join(file);
-                match crate::eng::read(&eng_path) {
+                match dynamics::flight::propulsion::eng::read(&eng_path) {
                     Ok(curve)
                         if (curve.propellant_kg - propellant_kg).abs() > 0.01 * propellant_kg =>
                     {
@@ -1043,13 +1043,15 @@ impl Validator<'_> {
                         );
                         None
                     }
-                    Ok(curve) => Some(dynamics::flight::Motor::Curve {
-                        time_s: curve.time_s,
-                        thrust_n: curve.thrust_n,
-                        propellant_kg,
-                    }),
+                    Ok(curve) => match curve.into_thrust_curve(propellant_kg) {
+                        Ok(c) => Some(dynamics::flight::Motor::Curve(c)),
+                        Err(e) => {
+                            self.problem(&format!("{k}.file"), format!("{e}"));
+                            None
+                        }
+                    },
                     Err(e) => {
-                        self.problem(&format!("{k}.file"), format!("{e:#}"));
+                        self.problem(&format!("{k}.file"), format!("{e}"));
                         None
                     }
                 }

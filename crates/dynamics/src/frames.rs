@@ -163,11 +163,6 @@ impl LaunchFrame {
         }
     }
 
-    /// From launch conditions.
-    pub fn from_launch(launch: &crate::flight::Launch) -> Self {
-        Self::new(launch.latitude_rad, launch.longitude_rad, &launch.epoch)
-    }
-
     /// Inertial longitude of the site at the launch instant, lambda_aL = longitude + theta_G0,
     /// rad in (-pi, pi].
     pub fn inertial_longitude_rad(&self) -> f64 {

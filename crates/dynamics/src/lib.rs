@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use std::sync::Arc;
-//! use dynamics::flight::{fly, FlightOptions, Launch, Motor, Vehicle};
+//! use dynamics::flight::{fly, FlightModel, Launch, Motor, Recording, Vehicle};
 //! use dynamics::{Earth, Epoch, FixedInertialAttitude, Vacuum};
 //!
 //! let epoch = Epoch::from_utc(2026, 3, 20, 9, 25, 0.0).unwrap();
@@ -35,7 +35,9 @@
 //!     aero_coast: Arc::new(Vacuum),
 //! };
 //! let atmosphere = atmosphere::Us76::new();
-//! let flight = fly(&Earth::SPHERICAL, &atmosphere, &launch, &vehicle, &guidance, &FlightOptions::paper())
+//! let model = FlightModel::paper();
+//! let recording = Recording::default(); // events only, up to the 100 km down-crossing
+//! let flight = fly(&Earth::SPHERICAL, &atmosphere, &launch, &vehicle, &guidance, &model, &recording)
 //!     .unwrap();
 //! assert!(flight.summary.microgravity_s > 600.0);
 //! ```
@@ -51,7 +53,7 @@ pub mod time;
 
 pub use atmosphere;
 pub use earth::Earth;
-pub use models::{AeroModel, FixedInertialAttitude, Guidance, GuidanceInput, Vacuum};
+pub use models::{AeroModel, FixedInertialAttitude, Guidance, GuidanceInput, Phase, Vacuum};
 pub use ode;
 pub use time::Epoch;
 
@@ -80,4 +82,22 @@ pub enum DynamicsError {
     /// A date or time that does not exist.
     #[error("invalid epoch: {0}")]
     InvalidEpoch(String),
+}
+
+/// `Ok` if `ok`, else [`DynamicsError::InvalidInput`] with these texts.
+pub(crate) fn require(
+    ok: bool,
+    what: &'static str,
+    value: f64,
+    allowed: &'static str,
+) -> Result<(), DynamicsError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(DynamicsError::InvalidInput {
+            what,
+            value,
+            allowed,
+        })
+    }
 }

@@ -2,8 +2,27 @@
 
 use nalgebra::Vector3;
 
-use crate::flight::Phase;
 use crate::frames::{Dcm, SphericalState};
+
+/// Flight phase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Phase {
+    /// Motor burning, whole vehicle.
+    Powered,
+    /// After burnout: the ogive (payload module) alone.
+    Coast,
+}
+
+impl Phase {
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Powered => "powered",
+            Phase::Coast => "coast",
+        }
+    }
+}
 
 /// Aerodynamic coefficients of one vehicle (or of the ogive after separation).
 pub trait AeroModel: Send + Sync {

@@ -4,12 +4,13 @@ mod common;
 
 use common::*;
 use dynamics::flight::{
-    EventKind, Flight, FlightOptions, Formulation, Launch, Motor, StopAt, Vehicle, fly,
+    EventKind, Flight, FlightModel, Formulation, Launch, Motor, Recording, StopAt, ThrustCurve,
+    Vehicle, fly,
 };
 use dynamics::frames::dcm_ecef_from_eci;
 use dynamics::{DynamicsError, Earth, FixedInertialAttitude};
 
-fn paper_flight(options: &FlightOptions) -> Flight {
+fn paper_flight(recording: &Recording) -> Flight {
     let earth = Earth::SPHERICAL;
     let launch = malindi(86.0);
     let vehicle = paper_rocket(250.0, Some(paper_aero()));
@@ -20,7 +21,8 @@ fn paper_flight(options: &FlightOptions) -> Flight {
         &launch,
         &vehicle,
         &guidance,
-        options,
+        &FlightModel::paper(),
+        recording,
     )
     .unwrap()
 }
@@ -39,10 +41,10 @@ fn event(flight: &Flight, kind: EventKind) -> &dynamics::flight::Sample {
 /// run without samples).
 #[test]
 fn samples_and_events_interleave_in_time_order() {
-    let mut options = FlightOptions::paper();
-    let bare = paper_flight(&options);
-    options.sample_interval_s = Some(2.5);
-    let sampled = paper_flight(&options);
+    let mut recording = Recording::default();
+    let bare = paper_flight(&recording);
+    recording.sample_interval_s = Some(2.5);
+    let sampled = paper_flight(&recording);
     assert!(
         bare.samples.is_empty(),
         "no samples requested, got {}",
@@ -129,10 +131,10 @@ fn samples_and_events_interleave_in_time_order() {
 /// stays positive.
 #[test]
 fn milestones_burnout_and_the_aerodynamic_ceiling() {
-    let mut options = FlightOptions::paper();
-    options.sample_interval_s = Some(1.0);
-    options.stop_at = StopAt::Impact;
-    let f = paper_flight(&options);
+    let f = paper_flight(&Recording {
+        stop_at: StopAt::Impact,
+        sample_interval_s: Some(1.0),
+    });
     let kinds: Vec<EventKind> = f.events.iter().map(|e| e.kind).collect();
     assert_eq!(
         kinds,
@@ -223,9 +225,10 @@ fn milestones_burnout_and_the_aerodynamic_ceiling() {
 /// the largest sample is below the located maximum and within its curvature error.
 #[test]
 fn max_dynamic_pressure_is_located_on_the_dense_output() {
-    let mut options = FlightOptions::paper();
-    options.sample_interval_s = Some(0.01);
-    let f = paper_flight(&options);
+    let f = paper_flight(&Recording {
+        sample_interval_s: Some(0.01),
+        ..Recording::default()
+    });
     let q = f.summary.max_q_pa;
     let t = f.summary.max_q_time_s;
     let best = f
@@ -271,15 +274,19 @@ fn vertical_launch_runs_in_the_cartesian_formulation() {
     let guidance = FixedInertialAttitude {
         dcm_ba_from_eci: attitude_along(&up_eci),
     };
-    let mut options = FlightOptions::paper();
-    options.sample_interval_s = Some(0.5);
+    let mut model = FlightModel::paper();
+    let recording = Recording {
+        sample_interval_s: Some(0.5),
+        ..Recording::default()
+    };
     let f = fly(
         &earth,
         &ExponentialAtmosphere,
         &launch,
         &vehicle,
         &guidance,
-        &options,
+        &model,
+        &recording,
     )
     .unwrap();
     for s in f.samples.iter().chain(f.events.iter().map(|e| &e.sample)) {
@@ -302,14 +309,15 @@ fn vertical_launch_runs_in_the_cartesian_formulation() {
     let g0 = f.samples[0].gamma_rad.to_degrees();
     assert!((g0 - 90.0).abs() < 1e-6, "initial gamma {g0} deg");
     assert!(f.summary.apogee_altitude_m > 100_000.0 && f.summary.microgravity_s > 0.0);
-    options.formulation = Formulation::Spherical;
+    model.formulation = Formulation::Spherical;
     let err = fly(
         &earth,
         &ExponentialAtmosphere,
         &launch,
         &vehicle,
         &guidance,
-        &options,
+        &model,
+        &recording,
     );
     assert!(
         matches!(
@@ -340,22 +348,26 @@ fn flat_thrust_curve_flies_like_the_constant_motor() {
         unreachable!()
     };
     let curve = Vehicle {
-        motor: Motor::Curve {
-            time_s: vec![0.0, 0.3 * burn_time_s, 0.7 * burn_time_s, burn_time_s],
-            thrust_n: vec![thrust_n; 4],
-            propellant_kg,
-        },
+        motor: Motor::Curve(
+            ThrustCurve::new(
+                vec![0.0, 0.3 * burn_time_s, 0.7 * burn_time_s, burn_time_s],
+                vec![thrust_n; 4],
+                propellant_kg,
+            )
+            .unwrap(),
+        ),
         ..constant.clone()
     };
     let guidance = along_launch_direction(&earth, &launch);
-    let options = FlightOptions::paper();
+    let (model, recording) = (FlightModel::paper(), Recording::default());
     let a = fly(
         &earth,
         &ExponentialAtmosphere,
         &launch,
         &constant,
         &guidance,
-        &options,
+        &model,
+        &recording,
     )
     .unwrap();
     let b = fly(
@@ -364,7 +376,8 @@ fn flat_thrust_curve_flies_like_the_constant_motor() {
         &launch,
         &curve,
         &guidance,
-        &options,
+        &model,
+        &recording,
     )
     .unwrap();
     let (sa, sb) = (&a.summary, &b.summary);
@@ -408,7 +421,8 @@ fn low_apogee_stops_at_apogee_with_zero_microgravity() {
         &launch,
         &vehicle,
         &guidance,
-        &FlightOptions::paper(),
+        &FlightModel::paper(),
+        &Recording::default(),
     )
     .unwrap();
     assert_eq!(f.events.last().unwrap().kind, EventKind::Apogee);
@@ -423,9 +437,17 @@ fn invalid_inputs_are_rejected() {
     let launch = malindi(86.0);
     let good = paper_rocket(250.0, None);
     let guidance = along_launch_direction(&earth, &launch);
-    let options = FlightOptions::paper();
-    let run = |v: &Vehicle, l: &Launch, o: &FlightOptions| {
-        fly(&earth, &ExponentialAtmosphere, l, v, &guidance, o)
+    let options = FlightModel::paper();
+    let run = |v: &Vehicle, l: &Launch, o: &FlightModel| {
+        fly(
+            &earth,
+            &ExponentialAtmosphere,
+            l,
+            v,
+            &guidance,
+            o,
+            &Recording::default(),
+        )
     };
     let expect = |r: Result<Flight, DynamicsError>, what: &str| match r {
         Err(DynamicsError::InvalidInput { what: w, .. }) if w == what => {}
@@ -457,7 +479,7 @@ fn invalid_inputs_are_rejected() {
         run(
             &good,
             &launch,
-            &FlightOptions {
+            &FlightModel {
                 rtol: 0.0,
                 ..options.clone()
             },
@@ -468,7 +490,7 @@ fn invalid_inputs_are_rejected() {
         run(
             &good,
             &launch,
-            &FlightOptions {
+            &FlightModel {
                 atol_velocity_m_s: f64::NAN,
                 ..options.clone()
             },
@@ -486,15 +508,19 @@ fn invalid_inputs_are_rejected() {
         ),
         "launch.altitude_m",
     );
-    let curve = Vehicle {
-        motor: Motor::Curve {
-            time_s: vec![0.0, 2.0, 1.0],
-            thrust_n: vec![1.0, 1.0, 1.0],
-            propellant_kg: 1.0,
-        },
+    // A thrust curve is checked when it is built.
+    match ThrustCurve::new(vec![0.0, 2.0, 1.0], vec![1.0, 1.0, 1.0], 1.0) {
+        Err(DynamicsError::InvalidInput {
+            what: "motor.time_s",
+            ..
+        }) => {}
+        other => panic!("expected InvalidInput for motor.time_s, got {other:?}"),
+    }
+    let overfull = Vehicle {
+        motor: Motor::Curve(ThrustCurve::new(vec![0.0, 1.0], vec![1.0, 1.0], 1e6).unwrap()),
         ..good.clone()
     };
-    expect(run(&curve, &launch, &options), "motor.time_s");
+    expect(run(&overfull, &launch, &options), "motor.propellant_kg");
 }
 
 /// In vacuum the aerodynamic ceiling only adds step boundaries: below, at and above the
@@ -508,9 +534,9 @@ fn ceiling_position_does_not_change_a_vacuum_flight() {
     let vehicle = paper_rocket(250.0, None);
     let guidance = along_launch_direction(&earth, &launch);
     let run = |ceiling_m: f64| {
-        let options = FlightOptions {
+        let model = FlightModel {
             aero_ceiling_m: ceiling_m,
-            ..FlightOptions::paper()
+            ..FlightModel::paper()
         };
         fly(
             &earth,
@@ -518,7 +544,8 @@ fn ceiling_position_does_not_change_a_vacuum_flight() {
             &launch,
             &vehicle,
             &guidance,
-            &options,
+            &model,
+            &Recording::default(),
         )
         .unwrap()
     };

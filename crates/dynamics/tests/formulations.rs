@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use dynamics::Earth;
-use dynamics::flight::{EventKind, FlightOptions, Formulation, fly};
+use dynamics::flight::{EventKind, FlightModel, Formulation, Recording, fly};
 
 /// Powered ascent and coast of the paper rocket (Isp 250 s, simple aerodynamics below 100 km,
 /// exponential atmosphere) launched at gamma_R = 80 deg so that gamma_R stays away from 90 deg
@@ -22,7 +22,7 @@ fn spherical_and_cartesian_trajectories_agree_where_eq_22_is_regular() {
     let launch = malindi(80.0);
     let vehicle = paper_rocket(250.0, Some(paper_aero()));
     let guidance = along_launch_direction(&earth, &launch);
-    let mut options = FlightOptions::paper();
+    let mut options = FlightModel::paper();
     options.rtol = 1e-11;
     options.atol_position_m = 1e-5;
     options.atol_velocity_m_s = 1e-8;
@@ -37,6 +37,7 @@ fn spherical_and_cartesian_trajectories_agree_where_eq_22_is_regular() {
             &vehicle,
             &guidance,
             &o,
+            &Recording::default(),
         )
         .unwrap()
     };

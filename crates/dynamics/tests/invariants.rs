@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use dynamics::Earth;
-use dynamics::flight::{EventKind, FlightOptions, Formulation, Launch, StopAt, fly};
+use dynamics::flight::{EventKind, FlightModel, Formulation, Launch, Recording, StopAt, fly};
 use std::f64::consts::PI;
 
 /// Jacobi integral of the rotating frame per unit mass, J/kg:
@@ -34,14 +34,16 @@ fn jacobi_integral_is_conserved_in_a_vacuum_coast() {
     let vehicle = coaster(100.0);
     let guidance = along_launch_direction(&earth, &launch);
     for formulation in [Formulation::Cartesian, Formulation::Spherical] {
-        let mut options = FlightOptions::paper();
+        let mut options = FlightModel::paper();
         options.formulation = formulation;
         options.rtol = 1e-10;
         options.atol_position_m = 1e-6;
         options.atol_velocity_m_s = 1e-9;
-        options.stop_at = StopAt::Impact;
         options.max_time_s = 1000.0;
-        options.sample_interval_s = Some(10.0);
+        let recording = Recording {
+            stop_at: StopAt::Impact,
+            sample_interval_s: Some(10.0),
+        };
         let flight = fly(
             &earth,
             &ExponentialAtmosphere,
@@ -49,6 +51,7 @@ fn jacobi_integral_is_conserved_in_a_vacuum_coast() {
             &vehicle,
             &guidance,
             &options,
+            &recording,
         )
         .unwrap();
         let end = flight
@@ -93,7 +96,7 @@ fn kepler_apogee(mu: f64, r0: f64, v0: f64, gamma0: f64) -> (f64, f64) {
 
 /// A vacuum ballistic coast from 100 km on a non-rotating Earth reproduces the Kepler apogee
 /// and the time above 100 km (twice the time to apogee, by symmetry) to 1 ms, at the paper's
-/// production tolerances (FlightOptions::paper(), rtol 1e-9). Apogee altitude to 1 cm.
+/// production tolerances (FlightModel::paper(), rtol 1e-9). Apogee altitude to 1 cm.
 #[test]
 fn validate_kepler_apogee_and_time_above_100_km() {
     let earth = Earth::SPHERICAL.non_rotating();
@@ -110,8 +113,10 @@ fn validate_kepler_apogee_and_time_above_100_km() {
         };
         let vehicle = coaster(100.0);
         let guidance = along_launch_direction(&earth, &launch);
-        let mut options = FlightOptions::paper();
-        options.formulation = formulation;
+        let options = FlightModel {
+            formulation,
+            ..FlightModel::paper()
+        };
         let flight = fly(
             &earth,
             &ExponentialAtmosphere,
@@ -119,6 +124,7 @@ fn validate_kepler_apogee_and_time_above_100_km() {
             &vehicle,
             &guidance,
             &options,
+            &Recording::default(),
         )
         .unwrap();
         let (r_apo, t_apo) = kepler_apogee(

@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use dynamics::Earth;
-use dynamics::flight::{EventKind, FlightOptions, StopAt, fly};
+use dynamics::flight::{EventKind, FlightModel, Recording, StopAt, fly};
 
 #[test]
 fn descent_below_the_ceiling_is_at_zero_incidence() {
@@ -14,10 +14,9 @@ fn descent_below_the_ceiling_is_at_zero_incidence() {
     let launch = malindi(80.0);
     let guidance = along_launch_direction(&earth, &launch);
     let vehicle = paper_rocket(250.0, Some(paper_aero()));
-    let options = FlightOptions {
+    let recording = Recording {
         stop_at: StopAt::Impact,
         sample_interval_s: Some(1.0),
-        ..FlightOptions::paper()
     };
     let flight = fly(
         &earth,
@@ -25,7 +24,8 @@ fn descent_below_the_ceiling_is_at_zero_incidence() {
         &launch,
         &vehicle,
         &guidance,
-        &options,
+        &FlightModel::paper(),
+        &recording,
     )
     .unwrap();
     let apogee = flight

@@ -3,12 +3,12 @@
 use std::f64::consts::FRAC_PI_2;
 
 use dynamics::angles::{thrust_angles, wrap_pi};
-use dynamics::flight::{Launch, Phase};
+use dynamics::flight::Launch;
 use dynamics::frames::{
     Dcm, LaunchFrame, dcm_ba_from_li, dcm_rv_from_ecef, r2, r3,
     up_east_north_from_elevation_azimuth,
 };
-use dynamics::{Guidance, GuidanceInput};
+use dynamics::{Guidance, GuidanceInput, Phase};
 use nalgebra::Vector3;
 
 use crate::GuidanceError;
@@ -97,7 +97,7 @@ impl ConstantAttitude {
         check_finite("constant_attitude.roll", roll_rad)?;
         check_pitch("constant_attitude.pitch", pitch_rad)?;
         check_finite("constant_attitude.yaw", yaw_rad)?;
-        let frame = LaunchFrame::from_launch(launch);
+        let frame = launch.frame();
         let (roll_rad, yaw_rad) = (wrap_pi(roll_rad), wrap_pi(yaw_rad));
         Ok(Self {
             frame,
@@ -163,7 +163,7 @@ impl NearRadial {
         check_pitch("near_radial.initial_pitch", gamma_r0_rad)?;
         check_finite("launch.heading", launch.heading_rad)?;
         Ok(Self {
-            frame: LaunchFrame::from_launch(launch),
+            frame: launch.frame(),
             gamma_r0_rad,
             heading0_rad: launch.heading_rad,
             launch_azimuth_rad: launch_azimuth_rad(launch.heading_rad),
@@ -342,7 +342,7 @@ impl SunPointing {
             });
         }
         let sun_eci = sun_eci / norm;
-        let frame = LaunchFrame::from_launch(launch);
+        let frame = launch.frame();
         let site = sun_at_site(&frame, &sun_eci); // eq. (26)
         let lambda_0 = site.elevation_rad;
         let xi_0 = site.azimuth_rad;

@@ -5,8 +5,10 @@ use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
 use dynamics::atmosphere::Us76;
-use dynamics::flight::{Flight, FlightOptions, Launch, Motor, Phase, Sample, StopAt, Vehicle, fly};
-use dynamics::frames::{LaunchFrame, dcm_ecef_from_eci};
+use dynamics::flight::{
+    Flight, FlightModel, Launch, Motor, Phase, Recording, Sample, StopAt, Vehicle, fly,
+};
+use dynamics::frames::dcm_ecef_from_eci;
 use dynamics::{Earth, Epoch, Guidance, Vacuum};
 use guidance::{ConstantAttitude, NearRadial, SunPointing, SunPointingOptions};
 use nalgebra::Vector3;
@@ -44,10 +46,9 @@ fn vehicle() -> Vehicle {
 }
 
 fn fly_with(launch: &Launch, g: &dyn Guidance) -> Flight {
-    let options = FlightOptions {
+    let recording = Recording {
         stop_at: StopAt::MicrogravityEnd,
         sample_interval_s: Some(2.0),
-        ..FlightOptions::paper()
     };
     let flight = fly(
         &Earth::SPHERICAL,
@@ -55,7 +56,8 @@ fn fly_with(launch: &Launch, g: &dyn Guidance) -> Flight {
         launch,
         &vehicle(),
         g,
-        &options,
+        &FlightModel::paper(),
+        &recording,
     )
     .unwrap();
     assert!(
@@ -155,7 +157,7 @@ fn check_sun_pointing(launch: &Launch, expect_inside: bool) {
     let report = *g.report();
     assert_eq!(report.sun_inside_cone, expect_inside, "{report:?}");
     let sun_eci = g.sun_direction_eci().unwrap();
-    let frame = LaunchFrame::from_launch(launch);
+    let frame = launch.frame();
     let zenith_eci = frame.dcm_ali_from_eci().inverse() * Vector3::x();
     let flight = fly_with(launch, &g);
     for s in &flight.samples {

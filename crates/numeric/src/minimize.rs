@@ -147,7 +147,10 @@ mod tests {
             (x - 1.234_567).abs() < 1e-6,
             "x = {x}, expected 1.234567, threshold 1e-6"
         );
-        assert!((f - 3.0).abs() < 1e-12, "f = {f}, expected 3, threshold 1e-12");
+        assert!(
+            (f - 3.0).abs() < 1e-12,
+            "f = {f}, expected 3, threshold 1e-12"
+        );
         let (x, _) = brent_maximize(|x| -x, 2.0, 3.0, 1e-9);
         assert!(
             (x - 2.0).abs() < 1e-6,
@@ -163,7 +166,10 @@ mod tests {
         assert_eq!((x_max, f_max), (x_min, -g_min));
         // A minimum away from the ends: cosh has its minimum 1 at 0.
         let (x, fx) = brent_minimize(f64::cosh, -1.0, 3.0, 1e-10);
-        assert!(x.abs() < 1e-7 && (fx - 1.0).abs() < 1e-14, "x = {x}, f = {fx}");
+        assert!(
+            x.abs() < 1e-7 && (fx - 1.0).abs() < 1e-14,
+            "x = {x}, f = {fx}"
+        );
     }
 
     #[test]
@@ -178,16 +184,15 @@ mod tests {
             2.0,
             1e-6,
         );
-        assert!((x - 0.7).abs() < 1e-6, "x = {x}, expected 0.7, threshold 1e-6");
+        assert!(
+            (x - 0.7).abs() < 1e-6,
+            "x = {x}, expected 0.7, threshold 1e-6"
+        );
         // 2 phi^n <= 1e-6 after n = 31 steps (phi^30 = 5.4e-7): two starting evaluations + 31.
         assert_eq!(calls, 33, "evaluations");
         // Infeasible points (infinity) are avoided; errors end the search.
-        let x = golden_section_minimize(
-            |x| if x > 1.5 { f64::INFINITY } else { -x },
-            0.0,
-            2.0,
-            1e-9,
-        );
+        let x =
+            golden_section_minimize(|x| if x > 1.5 { f64::INFINITY } else { -x }, 0.0, 2.0, 1e-9);
         assert!((x - 1.5).abs() < 1e-8, "x = {x}, expected 1.5");
         let r: Result<f64, &str> = try_golden_section_minimize(|_| Err("no"), 0.0, 1.0, 1e-6);
         assert_eq!(r, Err("no"));

@@ -153,7 +153,7 @@ fn near_radial_obeys_eq_24_at_many_states() {
     let l = launch();
     let g = NearRadial::from_launch(&l).unwrap();
     let t_b = 55.0;
-    let frame = LaunchFrame::from_launch(&l);
+    let frame = l.frame();
     for s in states() {
         for (t, phase) in [
             (0.0, Phase::Powered),
@@ -224,7 +224,7 @@ fn near_radial_vertical_velocity_uses_launch_heading() {
 
 /// Sun unit vector in ECI from an elevation and azimuth at the site.
 fn sun_from_site(l: &Launch, elevation_rad: f64, azimuth_rad: f64) -> Vector3<f64> {
-    let frame = LaunchFrame::from_launch(l);
+    let frame = l.frame();
     frame.dcm_ali_from_eci().inverse()
         * up_east_north_from_elevation_azimuth(elevation_rad, azimuth_rad)
 }
@@ -232,7 +232,7 @@ fn sun_from_site(l: &Launch, elevation_rad: f64, azimuth_rad: f64) -> Vector3<f6
 #[test]
 fn sun_pointing_obeys_the_cone_law_on_a_grid() {
     let l = launch();
-    let frame = LaunchFrame::from_launch(&l);
+    let frame = l.frame();
     let zenith_eci = frame.dcm_ali_from_eci().inverse() * Vector3::x();
     let eta = 10f64.to_radians();
     for el_deg in [-30.0, 0.0, 20.0, 60.0, 79.9, 80.0, 80.1, 85.0, 89.0] {
@@ -375,7 +375,7 @@ fn sun_pointing_at_real_epochs_malindi() {
     let g = SunPointing::from_launch(&morning, SunPointingOptions::default()).unwrap();
     let r = *g.report();
     assert!(!r.sun_inside_cone && r.sun_above_horizon, "{r:?}");
-    let frame = LaunchFrame::from_launch(&morning);
+    let frame = morning.frame();
     let x = body_x_eci(&g.attitude(&input(
         &morning,
         0.0,

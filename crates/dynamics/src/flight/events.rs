@@ -1,0 +1,161 @@
+//! Events: what a flight reports ([`EventKind`], [`FlightEvent`]) and the integrator events of
+//! one segment, each tagged with the crossing it stands for ([`Crossing`]).
+
+use ode::{Direction, Event, EventAction};
+
+use super::layout::Layout;
+use super::model::StopAt;
+use super::rhs::{Context, Segment};
+use super::sample::Sample;
+use crate::eom::STATE_DIM;
+use crate::models::Phase;
+
+/// Kinds of located events.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EventKind {
+    /// t = 0.
+    Liftoff,
+    /// Maximum dynamic pressure.
+    MaxDynamicPressure,
+    /// Burnout and separation of the ogive.
+    Burnout,
+    /// Up-crossing of the microgravity altitude.
+    MicrogravityStart,
+    /// Apogee (radial velocity zero, falling).
+    Apogee,
+    /// Down-crossing of the microgravity altitude.
+    MicrogravityEnd,
+    /// Altitude 0.
+    Impact,
+    /// The integration window ended before impact.
+    EndOfWindow,
+}
+
+impl EventKind {
+    /// Human-readable label.
+    pub fn label(self) -> &'static str {
+        match self {
+            EventKind::Liftoff => "liftoff",
+            EventKind::MaxDynamicPressure => "max dynamic pressure",
+            EventKind::Burnout => "burnout",
+            EventKind::MicrogravityStart => "100 km up",
+            EventKind::Apogee => "apogee",
+            EventKind::MicrogravityEnd => "100 km down",
+            EventKind::Impact => "impact",
+            EventKind::EndOfWindow => "end of integration window",
+        }
+    }
+}
+
+/// An event with the state at its located time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightEvent {
+    /// What happened.
+    pub kind: EventKind,
+    /// The state then.
+    pub sample: Sample,
+}
+
+/// What an integrator event of a segment stands for (its tag).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Crossing {
+    /// Crossing of the aerodynamic ceiling (and of the microgravity altitude if equal).
+    Ceiling {
+        /// The ceiling is also the microgravity altitude.
+        also_microgravity: bool,
+    },
+    /// Crossing of the microgravity altitude.
+    Microgravity,
+    /// Radial velocity through zero, falling.
+    Apogee,
+    /// Altitude 0.
+    Impact,
+}
+
+/// Which side of the two altitudes a segment starts on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) struct Sides {
+    pub(super) above_ceiling: bool,
+    pub(super) above_microgravity: bool,
+}
+
+/// The integrator events of one segment: the ceiling (stops, so that the next segment switches
+/// the aerodynamics), the microgravity altitude if it differs (both directions; stops at the
+/// down-crossing while coasting when the flight ends there), the apogee while coasting (stops
+/// when the flight ends there or the descent starts inside the atmosphere), and the impact.
+pub(super) fn segment_events<'c, L: Layout>(
+    ctx: &'c Context<'_, L>,
+    seg: Segment,
+    sides: Sides,
+    stop_at: StopAt,
+) -> Vec<Event<'c, STATE_DIM, Crossing>> {
+    let ceiling = ctx.model.aero_ceiling_m;
+    let mg_alt = ctx.model.microgravity_altitude_m;
+    let dir = |above: bool| {
+        if above {
+            Direction::Falling
+        } else {
+            Direction::Rising
+        }
+    };
+    let same_altitude = ceiling == mg_alt;
+    let mut events = Vec::with_capacity(4);
+    events.push(Event::tagged(
+        Crossing::Ceiling {
+            also_microgravity: same_altitude,
+        },
+        "aero ceiling",
+        dir(sides.above_ceiling),
+        move |_, y| ctx.altitude_m(y) - ceiling,
+        |_, _| EventAction::Stop,
+    ));
+    if !same_altitude {
+        // Both directions: the up- and down-crossings may fall in the same segment (a ceiling
+        // below the microgravity altitude). The handler tracks the side.
+        let stop_when_down = seg.phase == Phase::Coast && stop_at == StopAt::MicrogravityEnd;
+        let mut above = sides.above_microgravity;
+        events.push(Event::tagged(
+            Crossing::Microgravity,
+            "microgravity altitude",
+            Direction::Either,
+            move |_, y| ctx.altitude_m(y) - mg_alt,
+            move |_, _| {
+                above = !above;
+                if stop_when_down && !above {
+                    EventAction::Stop
+                } else {
+                    EventAction::Continue
+                }
+            },
+        ));
+    }
+    if seg.phase == Phase::Coast {
+        events.push(Event::tagged(
+            Crossing::Apogee,
+            "apogee",
+            Direction::Falling,
+            move |_, y| L::radial_velocity_m_s(y),
+            move |_, y| {
+                // Stop: either the flight is over (it never reached the microgravity
+                // altitude), or the segment ends so that the descent, inside the atmosphere,
+                // restarts with the re-entry attitude (a step boundary).
+                if (stop_at == StopAt::MicrogravityEnd && ctx.altitude_m(y) < mg_alt)
+                    || (seg.aero_on && !seg.descent)
+                {
+                    EventAction::Stop
+                } else {
+                    EventAction::Continue
+                }
+            },
+        ));
+    }
+    events.push(Event::tagged(
+        Crossing::Impact,
+        "impact",
+        Direction::Falling,
+        move |_, y| ctx.altitude_m(y),
+        |_, _| EventAction::Stop,
+    ));
+    events
+}

@@ -1,0 +1,382 @@
+//! [`fly`]: the orchestration of one flight, segment after segment.
+
+use ode::{DenseOutput, Dopri5, Options, Outcome, StopReason};
+
+use super::events::{Crossing, EventKind, FlightEvent, Sides, segment_events};
+use super::layout::{Cartesian, Layout, Spherical};
+use super::model::{DescentAttitude, FlightModel, Formulation, Recording, StopAt};
+use super::peaks::{Peak, PeakTracker};
+use super::rhs::{Context, Rhs, Segment, validate};
+use super::sample::Sample;
+use super::summary::{Extremum, MicrogravityLog, Summary, Trace};
+use super::vehicle::{Launch, Vehicle};
+use crate::eom::{STATE_DIM, State};
+use crate::models::{Guidance, Phase};
+use crate::{DynamicsError, Earth};
+use atmosphere::Atmosphere;
+
+/// A complete flight.
+#[derive(Debug, Clone)]
+pub struct Flight {
+    /// Located events in time order.
+    pub events: Vec<FlightEvent>,
+    /// Samples at the requested interval (events not included), time order.
+    pub samples: Vec<Sample>,
+    /// Headline numbers.
+    pub summary: Summary,
+    /// Integrator counters, all phases.
+    pub stats: ode::Stats,
+}
+
+/// Flies `vehicle` from `launch` under `guidance`, with the physics of `model`, keeping what
+/// `recording` asks for.
+///
+/// The state starts from `launch` (Table 4), t = 0 at the launch epoch, theta_G0 =
+/// `launch.epoch.gmst_rad()`. The powered phase runs to t_B exactly, the state's mass is then
+/// reset to `coast_mass_kg` and the ogive coasts with `aero_coast`. Aerodynamic forces act only
+/// below `aero_ceiling_m`; each crossing stops the integration at the located event and
+/// restarts it. The flight ends at the 100 km down-crossing ([`StopAt::MicrogravityEnd`]; also
+/// at apogee when apogee stays below the microgravity altitude, since the answer is then
+/// known), at impact, or at `max_time_s` (event [`EventKind::EndOfWindow`]).
+///
+/// The state layout follows `model.formulation`, chosen here once for the whole flight.
+pub fn fly(
+    earth: &Earth,
+    atmosphere: &dyn Atmosphere,
+    launch: &Launch,
+    vehicle: &Vehicle,
+    guidance: &dyn Guidance,
+    model: &FlightModel,
+    recording: &Recording,
+) -> Result<Flight, DynamicsError> {
+    match model.formulation {
+        Formulation::Cartesian => fly_in::<Cartesian>(
+            earth, atmosphere, launch, vehicle, guidance, model, recording,
+        ),
+        Formulation::Spherical => fly_in::<Spherical>(
+            earth, atmosphere, launch, vehicle, guidance, model, recording,
+        ),
+    }
+}
+
+/// [`fly`] in the layout `L`.
+fn fly_in<L: Layout>(
+    earth: &Earth,
+    atmosphere: &dyn Atmosphere,
+    launch: &Launch,
+    vehicle: &Vehicle,
+    guidance: &dyn Guidance,
+    model: &FlightModel,
+    recording: &Recording,
+) -> Result<Flight, DynamicsError> {
+    validate::<L>(earth, launch, vehicle, model)?;
+    recording.validate()?;
+    let ctx = Context::<L>::new(earth, atmosphere, launch, vehicle, guidance, model);
+    let mut flyer = Flyer::start(&ctx, launch, *recording);
+    loop {
+        let seg = flyer.segment();
+        let outcome = flyer.integrate(seg)?;
+        if flyer.record_events(seg, &outcome) || flyer.end_segment(seg, outcome.reason) {
+            break;
+        }
+    }
+    Ok(flyer.finish())
+}
+
+/// A flight in progress: where it is, and what it has traced so far.
+struct Flyer<'c, 'a, L> {
+    ctx: &'c Context<'a, L>,
+    recording: Recording,
+    phase: Phase,
+    t: f64,
+    y: State,
+    above_ceiling: bool,
+    above_mg: bool,
+    apogee_seen: bool,
+    /// Ends of the powered segments: the thrust curve's knots, then t_B.
+    knots: Vec<f64>,
+    knot_index: usize,
+    h_initial: Option<f64>,
+    base_options: Options<STATE_DIM>,
+    events: Vec<FlightEvent>,
+    samples: Vec<Sample>,
+    next_sample: u64,
+    stats: ode::Stats,
+    microgravity: MicrogravityLog,
+    max_q: PeakTracker<Segment>,
+    max_qa: PeakTracker<Segment>,
+    max_drag_mg: f64,
+}
+
+impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
+    /// Liftoff (and burnout at once for a motor without a burn).
+    fn start(ctx: &'c Context<'a, L>, launch: &Launch, recording: Recording) -> Self {
+        let model = ctx.model;
+        let mut y = ctx.initial_state(launch);
+        let t_b = ctx.burn_time_s;
+        // Sides of the ceiling and of the microgravity altitude from the initial state itself
+        // (not from launch.altitude_m), so that the event functions agree with the flags.
+        let alt0 = ctx.altitude_m(&y);
+        let above_ceiling = alt0 >= model.aero_ceiling_m;
+        let above_mg = alt0 >= model.microgravity_altitude_m;
+        let phase = if t_b > 0.0 {
+            Phase::Powered
+        } else {
+            Phase::Coast
+        };
+        let mut knots = ctx.vehicle.motor.knots();
+        knots.push(t_b);
+        let seg0 = Segment {
+            phase,
+            aero_on: !above_ceiling,
+            descent: false,
+        };
+        let mut events = vec![FlightEvent {
+            kind: EventKind::Liftoff,
+            sample: ctx.sample(seg0, 0.0, &y),
+        }];
+        if t_b == 0.0 {
+            events.push(FlightEvent {
+                kind: EventKind::Burnout,
+                sample: ctx.sample(seg0, 0.0, &y),
+            });
+            y = L::with_mass(&y, ctx.vehicle.coast_mass_kg);
+        }
+        Self {
+            ctx,
+            recording,
+            phase,
+            t: 0.0,
+            y,
+            above_ceiling,
+            above_mg,
+            apogee_seen: false,
+            knots,
+            knot_index: 0,
+            h_initial: None,
+            base_options: Options::with_atol(model.rtol, L::atol(model, ctx.earth)),
+            events,
+            samples: Vec::new(),
+            next_sample: 0,
+            stats: ode::Stats::default(),
+            microgravity: MicrogravityLog::new(above_mg),
+            max_q: PeakTracker::default(),
+            max_qa: PeakTracker::default(),
+            max_drag_mg: 0.0,
+        }
+    }
+
+    /// The segment that starts now.
+    fn segment(&self) -> Segment {
+        Segment {
+            phase: self.phase,
+            aero_on: !self.above_ceiling,
+            descent: self.apogee_seen
+                && self.ctx.model.descent_attitude == DescentAttitude::Weathervane,
+        }
+    }
+
+    /// Integrates `seg` to its end or to a stopping event, sampling and tracking the peaks on
+    /// the way.
+    fn integrate(&mut self, seg: Segment) -> Result<Outcome<STATE_DIM, Crossing>, DynamicsError> {
+        let ctx = self.ctx;
+        let model = ctx.model;
+        let seg_end = match seg.phase {
+            Phase::Powered => self.knots[self.knot_index],
+            Phase::Coast => model.max_time_s,
+        };
+        let t_end = seg_end.min(model.max_time_s);
+        let sides = Sides {
+            above_ceiling: self.above_ceiling,
+            above_microgravity: self.above_mg,
+        };
+        let mut ode_events = segment_events(ctx, seg, sides, self.recording.stop_at);
+        let mut ode_opts = self.base_options.clone();
+        ode_opts.h_initial = self.h_initial.filter(|h: &f64| h.is_finite() && *h > 0.0);
+        let failed = |source| DynamicsError::Integration {
+            phase: seg.phase.name(),
+            source,
+        };
+        let solver = Dopri5::new(ode_opts).map_err(failed)?;
+        let mut system = Rhs { ctx, seg };
+        let mg_alt = model.microgravity_altitude_m;
+        let sample_interval_s = self.recording.sample_interval_s;
+        let (samples, next_sample) = (&mut self.samples, &mut self.next_sample);
+        let (max_q, max_qa, max_drag_mg) =
+            (&mut self.max_q, &mut self.max_qa, &mut self.max_drag_mg);
+        let mut observer = |d: &DenseOutput<STATE_DIM>| {
+            if let Some(dt) = sample_interval_s {
+                loop {
+                    let ts = *next_sample as f64 * dt;
+                    if ts >= d.t_end() {
+                        break;
+                    }
+                    if ts >= d.t_start() {
+                        samples.push(ctx.sample(seg, ts, &d.eval(ts)));
+                    }
+                    *next_sample += 1;
+                }
+            }
+            // The structural index is an ascent quantity (paper Figure 13: the thrust arc and
+            // the climb); the re-entry of the ogive is not part of it.
+            if seg.aero_on && !seg.descent {
+                max_q.step(&|_, y| ctx.dynamic_pressure_pa(y), seg, d);
+                max_qa.step(&|t, y| ctx.q_alpha_total(seg, t, y), seg, d);
+            }
+            if seg.phase == Phase::Coast {
+                let y_end = d.eval(d.t_end());
+                if ctx.altitude_m(&y_end) >= mg_alt {
+                    *max_drag_mg = max_drag_mg.max(ctx.drag_diagnostic(seg, d.t_end(), &y_end));
+                }
+            }
+        };
+        let outcome = solver
+            .integrate_tagged(
+                &mut system,
+                self.t,
+                self.y,
+                t_end,
+                &mut ode_events,
+                &mut observer,
+            )
+            .map_err(failed)?;
+        if seg.aero_on && !seg.descent {
+            self.max_q.finish(seg);
+            self.max_qa.finish(seg);
+        }
+        self.stats.rhs_evaluations += outcome.stats.rhs_evaluations;
+        self.stats.accepted_steps += outcome.stats.accepted_steps;
+        self.stats.rejected_steps += outcome.stats.rejected_steps;
+        self.h_initial = Some(outcome.h_last);
+        Ok(outcome)
+    }
+
+    /// Turns the segment's located crossings into flight events and moves to its end state;
+    /// true if the flight is over.
+    fn record_events(&mut self, seg: Segment, outcome: &Outcome<STATE_DIM, Crossing>) -> bool {
+        let mut done = false;
+        for rec in &outcome.events {
+            let sample = self.ctx.sample(seg, rec.t, &rec.y);
+            match rec.tag {
+                Crossing::Ceiling { also_microgravity } => {
+                    self.above_ceiling = !self.above_ceiling;
+                    if also_microgravity {
+                        done |= self.record_microgravity(seg, rec.t, sample);
+                    }
+                }
+                Crossing::Microgravity => {
+                    done |= self.record_microgravity(seg, rec.t, sample);
+                }
+                Crossing::Apogee => {
+                    self.apogee_seen = true;
+                    self.events.push(FlightEvent {
+                        kind: EventKind::Apogee,
+                        sample,
+                    });
+                    if self.recording.stop_at == StopAt::MicrogravityEnd
+                        && sample.altitude_m < self.ctx.model.microgravity_altitude_m
+                    {
+                        done = true;
+                    }
+                }
+                Crossing::Impact => {
+                    self.events.push(FlightEvent {
+                        kind: EventKind::Impact,
+                        sample,
+                    });
+                    done = true;
+                }
+            }
+        }
+        self.t = outcome.t;
+        self.y = outcome.y;
+        done
+    }
+
+    /// A crossing of the microgravity altitude; true if the flight ends there.
+    fn record_microgravity(&mut self, seg: Segment, t_s: f64, sample: Sample) -> bool {
+        let rising = !self.above_mg;
+        self.above_mg = rising;
+        self.microgravity.record(t_s, rising);
+        if seg.phase == Phase::Coast {
+            self.max_drag_mg = self.max_drag_mg.max(sample.drag_diagnostic_m_s2);
+        }
+        self.events.push(FlightEvent {
+            kind: if rising {
+                EventKind::MicrogravityStart
+            } else {
+                EventKind::MicrogravityEnd
+            },
+            sample,
+        });
+        !rising && seg.phase == Phase::Coast && self.recording.stop_at == StopAt::MicrogravityEnd
+    }
+
+    /// After a segment that was not the last: a stop at the ceiling restarts with the
+    /// aerodynamics switched; the end of a powered segment moves to the next knot or to
+    /// burnout (separation of the ogive); the end of the window ends the flight (true).
+    fn end_segment(&mut self, seg: Segment, reason: StopReason) -> bool {
+        match reason {
+            StopReason::Event(_) => false,
+            StopReason::ReachedEnd => {
+                if self.t >= self.ctx.model.max_time_s {
+                    self.events.push(FlightEvent {
+                        kind: EventKind::EndOfWindow,
+                        sample: self.ctx.sample(seg, self.t, &self.y),
+                    });
+                    return true;
+                }
+                if self.phase == Phase::Powered {
+                    self.knot_index += 1;
+                    if self.knot_index == self.knots.len() {
+                        self.events.push(FlightEvent {
+                            kind: EventKind::Burnout,
+                            sample: self.ctx.sample(seg, self.t, &self.y),
+                        });
+                        self.y = L::with_mass(&self.y, self.ctx.vehicle.coast_mass_kg);
+                        self.phase = Phase::Coast;
+                    }
+                }
+                false
+            }
+        }
+    }
+
+    /// The maximum dynamic pressure as an event at its located time, the events and samples in
+    /// time order, and the summary.
+    fn finish(mut self) -> Flight {
+        let ctx = self.ctx;
+        if let Some(peak) = self.max_q.best() {
+            self.events.push(FlightEvent {
+                kind: EventKind::MaxDynamicPressure,
+                sample: ctx.sample(peak.at, peak.t_s, &peak.y),
+            });
+        }
+        self.events
+            .sort_by(|a, b| a.sample.t_s.total_cmp(&b.sample.t_s));
+        self.samples.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+        let extremum = |p: Option<Peak<Segment>>| {
+            p.map(|p| Extremum {
+                t_s: p.t_s,
+                value: p.value,
+            })
+        };
+        let summary = Summary::from_trace(&Trace {
+            events: &self.events,
+            end_time_s: self.t,
+            burn_time_s: ctx.burn_time_s,
+            microgravity: &self.microgravity,
+            max_q: extremum(self.max_q.best()),
+            max_q_alpha_total: extremum(self.max_qa.best()),
+            max_microgravity_drag_m_s2: self.max_drag_mg,
+            clamped_lookups: ctx.clamped.get(),
+            lookups: ctx.lookups.get(),
+        });
+        Flight {
+            events: self.events,
+            samples: self.samples,
+            summary,
+            stats: self.stats,
+        }
+    }
+}

@@ -1,0 +1,335 @@
+//! The right-hand side: the fixed inputs of one flight ([`Context`]), everything known at one
+//! instant ([`Point`]), and the public [`FlightRhs`] for benchmarks.
+
+use std::cell::Cell;
+use std::marker::PhantomData;
+
+use nalgebra::{Rotation3, Vector3};
+use ode::OdeSystem;
+
+use super::layout::{Cartesian, Decoded, Layout, Spherical};
+use super::model::{FlightModel, Formulation};
+use super::vehicle::{Launch, Vehicle};
+use crate::eom::{self, AeroForce, Forces, STATE_DIM, State};
+use crate::frames::{self, Dcm};
+use crate::models::{AeroModel, Guidance, GuidanceInput, Phase};
+use crate::{DynamicsError, Earth};
+use atmosphere::Atmosphere;
+
+/// One segment of the integration: a phase with the aerodynamics on or off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Segment {
+    pub(super) phase: Phase,
+    pub(super) aero_on: bool,
+    /// Past apogee: the ogive falls back into the atmosphere. srocket assumes it weathervanes
+    /// (zero incidence, drag only): the ascent attitude law means nothing for a re-entering
+    /// payload module, and holding it would fly the ogive tail-first at alpha ~ 180 deg, far
+    /// outside any aerodynamic table.
+    pub(super) descent: bool,
+}
+
+/// Everything the right-hand side and the samples need at one instant.
+pub(super) struct Point {
+    pub(super) state: Decoded,
+    pub(super) r_eci_m: Vector3<f64>,
+    pub(super) v_eci_m_s: Vector3<f64>,
+    pub(super) dcm_ba_from_eci: Dcm,
+    pub(super) thrust_n: f64,
+    pub(super) forces: Forces,
+}
+
+/// The fixed inputs of one flight, in the layout `L`.
+pub(super) struct Context<'a, L> {
+    pub(super) earth: &'a Earth,
+    pub(super) atmosphere: &'a dyn Atmosphere,
+    pub(super) vehicle: &'a Vehicle,
+    guidance: &'a dyn Guidance,
+    pub(super) model: &'a FlightModel,
+    theta_g0_rad: f64,
+    pub(super) dcm_li_from_eci: Dcm,
+    pub(super) burn_time_s: f64,
+    pub(super) lookups: Cell<u64>,
+    pub(super) clamped: Cell<u64>,
+    layout: PhantomData<L>,
+}
+
+/// Checks every input of a flight but the recording, in the order of the error reports: the
+/// Earth, the vehicle, the launch, the layout's limits on the launch, the model.
+pub(super) fn validate<L: Layout>(
+    earth: &Earth,
+    launch: &Launch,
+    vehicle: &Vehicle,
+    model: &FlightModel,
+) -> Result<(), DynamicsError> {
+    earth.validate()?;
+    vehicle.validate()?;
+    launch.validate()?;
+    L::check_launch(launch)?;
+    model.validate()
+}
+
+impl<'a, L: Layout> Context<'a, L> {
+    pub(super) fn new(
+        earth: &'a Earth,
+        atmosphere: &'a dyn Atmosphere,
+        launch: &Launch,
+        vehicle: &'a Vehicle,
+        guidance: &'a dyn Guidance,
+        model: &'a FlightModel,
+    ) -> Self {
+        let theta_g0 = launch.epoch.gmst_rad();
+        Context {
+            earth,
+            atmosphere,
+            vehicle,
+            guidance,
+            model,
+            theta_g0_rad: theta_g0,
+            dcm_li_from_eci: frames::dcm_li_from_eci(
+                launch.latitude_rad,
+                launch.longitude_rad + theta_g0,
+            ),
+            burn_time_s: vehicle.motor.burn_time_s(),
+            lookups: Cell::new(0),
+            clamped: Cell::new(0),
+            layout: PhantomData,
+        }
+    }
+
+    /// The state at t = 0 from the launch conditions (Table 4), in the layout `L`.
+    pub(super) fn initial_state(&self, launch: &Launch) -> State {
+        L::initial_state(self.earth, launch, self.vehicle.liftoff_mass_kg)
+    }
+
+    pub(super) fn model_of(&self, phase: Phase) -> &dyn AeroModel {
+        match phase {
+            Phase::Powered => self.vehicle.aero_powered.as_ref(),
+            Phase::Coast => self.vehicle.aero_coast.as_ref(),
+        }
+    }
+
+    pub(super) fn altitude_m(&self, y: &State) -> f64 {
+        L::altitude_m(self.earth, y)
+    }
+
+    /// Dynamic pressure rho v^2 / 2 (eq. 31), Pa.
+    pub(super) fn dynamic_pressure_pa(&self, y: &State) -> f64 {
+        let rho = self.atmosphere.properties(self.altitude_m(y)).density_kg_m3;
+        let v = L::speed_m_s(y);
+        0.5 * rho * v * v
+    }
+
+    pub(super) fn point(&self, seg: Segment, t_s: f64, y: &State, count: bool) -> Point {
+        let state = L::decode(y);
+        let (r, v, s) = (state.r_ecef_m, state.v_rel_ecef_m_s, state.spherical);
+        let theta_g = eom::theta_g_rad(self.earth, self.theta_g0_rad, t_s);
+        let dcm_ecef_from_eci = frames::dcm_ecef_from_eci(theta_g);
+        let (r_eci, v_eci) = eom::eci_from_ecef(self.earth, theta_g, &r, &v);
+        let input = GuidanceInput {
+            t_s,
+            phase: seg.phase,
+            burn_time_s: self.burn_time_s,
+            r_eci_m: r_eci,
+            v_eci_m_s: v_eci,
+            r_ecef_m: r,
+            v_rel_ecef_m_s: v,
+            spherical: s,
+            dcm_ecef_from_eci,
+        };
+        let mut dcm_ba_from_eci = self.guidance.attitude(&input);
+        let mut dcm_ba_from_ecef = dcm_ba_from_eci * dcm_ecef_from_eci.inverse();
+        if seg.descent && seg.aero_on && v.norm() > 0.0 {
+            // Weathervaning re-entry: body x along the relative velocity.
+            if let Some(q) = Rotation3::rotation_between(&v.normalize(), &Vector3::x()) {
+                dcm_ba_from_ecef = q;
+                dcm_ba_from_eci = q * dcm_ecef_from_eci;
+            }
+        }
+        let (thrust_n, mdot) = match seg.phase {
+            Phase::Powered => self.vehicle.motor.thrust_and_mass_flow(t_s),
+            Phase::Coast => (0.0, 0.0),
+        };
+        let thrust_ecef = if thrust_n != 0.0 {
+            thrust_n * (dcm_ba_from_ecef.inverse() * Vector3::x())
+        } else {
+            Vector3::zeros()
+        };
+        let aero = if seg.aero_on {
+            let model = self.model_of(seg.phase);
+            if model.reference_area_m2() > 0.0 {
+                let props = self.atmosphere.properties(s.r_m - self.earth.radius_m);
+                let a = eom::aero_force(model, &props, &v, &dcm_ba_from_ecef);
+                if count {
+                    self.lookups.set(self.lookups.get() + 1);
+                    if a.clamped {
+                        self.clamped.set(self.clamped.get() + 1);
+                    }
+                }
+                a
+            } else {
+                AeroForce::default()
+            }
+        } else {
+            AeroForce::default()
+        };
+        Point {
+            state,
+            r_eci_m: r_eci,
+            v_eci_m_s: v_eci,
+            dcm_ba_from_eci,
+            thrust_n,
+            forces: Forces {
+                thrust_ecef_n: thrust_ecef,
+                aero,
+                dcm_ba_from_ecef,
+                mass_flow_kg_s: mdot,
+            },
+        }
+    }
+
+    pub(super) fn derivative(&self, seg: Segment, t_s: f64, y: &State) -> State {
+        let p = self.point(seg, t_s, y, true);
+        L::derivative(self.earth, y, &p.state, &p.forces)
+    }
+
+    /// Q alpha_tot (Pa deg) at a state (eq. 31-32).
+    pub(super) fn q_alpha_total(&self, seg: Segment, t_s: f64, y: &State) -> f64 {
+        let p = self.point(seg, t_s, y, false);
+        let a = &p.forces.aero;
+        a.dynamic_pressure_pa * alpha_total_rad(a.alpha_rad, a.beta_rad).to_degrees()
+    }
+
+    /// Drag diagnostic Q S C_D / m with the segment's phase model, whatever the ceiling.
+    pub(super) fn drag_diagnostic(&self, seg: Segment, t_s: f64, y: &State) -> f64 {
+        let p = self.point(
+            Segment {
+                phase: seg.phase,
+                aero_on: false,
+                descent: seg.descent,
+            },
+            t_s,
+            y,
+            false,
+        );
+        self.aero_always(seg.phase, &p).0.drag_n / p.state.mass_kg
+    }
+
+    /// The phase model's aerodynamics at a point whether or not they are applied, and the
+    /// atmosphere there.
+    pub(super) fn aero_always(
+        &self,
+        phase: Phase,
+        p: &Point,
+    ) -> (AeroForce, atmosphere::Properties) {
+        let props = self
+            .atmosphere
+            .properties(p.state.spherical.r_m - self.earth.radius_m);
+        let a = eom::aero_force(
+            self.model_of(phase),
+            &props,
+            &p.state.v_rel_ecef_m_s,
+            &p.forces.dcm_ba_from_ecef,
+        );
+        (a, props)
+    }
+}
+
+/// Total angle of attack arccos(cos alpha cos beta) (eq. 32), rad.
+pub(super) fn alpha_total_rad(alpha_rad: f64, beta_rad: f64) -> f64 {
+    (alpha_rad.cos() * beta_rad.cos()).clamp(-1.0, 1.0).acos()
+}
+
+/// The right-hand side of one segment, borrowed from the flight's context.
+pub(super) struct Rhs<'c, 'a, L> {
+    pub(super) ctx: &'c Context<'a, L>,
+    pub(super) seg: Segment,
+}
+
+impl<L: Layout> OdeSystem<STATE_DIM> for Rhs<'_, '_, L> {
+    fn rhs(&mut self, t: f64, y: &State) -> State {
+        self.ctx.derivative(self.seg, t, y)
+    }
+}
+
+/// The context in the layout the model's formulation chose.
+enum AnyContext<'a> {
+    Cartesian(Context<'a, Cartesian>),
+    Spherical(Context<'a, Spherical>),
+}
+
+/// The right-hand side that [`fly`](super::fly) integrates in one phase, for benchmarks and for
+/// callers that drive the `ode` integrator themselves. The state layout is the formulation's
+/// (see [`super::layout`]), chosen when it is built.
+pub struct FlightRhs<'a> {
+    ctx: AnyContext<'a>,
+    seg: Segment,
+    y0: State,
+}
+
+impl std::fmt::Debug for FlightRhs<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FlightRhs")
+            .field("phase", &self.seg.phase)
+            .field("aero_on", &self.seg.aero_on)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'a> FlightRhs<'a> {
+    /// The right-hand side of `phase` with the aerodynamic forces on (see
+    /// [`FlightRhs::with_aero`]), for the flight that [`fly`](super::fly) would fly with these
+    /// inputs (validated the same way).
+    pub fn new(
+        earth: &'a Earth,
+        atmosphere: &'a dyn Atmosphere,
+        launch: &Launch,
+        vehicle: &'a Vehicle,
+        guidance: &'a dyn Guidance,
+        model: &'a FlightModel,
+        phase: Phase,
+    ) -> Result<Self, DynamicsError> {
+        let (ctx, y0) = match model.formulation {
+            Formulation::Cartesian => {
+                validate::<Cartesian>(earth, launch, vehicle, model)?;
+                let c = Context::new(earth, atmosphere, launch, vehicle, guidance, model);
+                let y0 = c.initial_state(launch);
+                (AnyContext::Cartesian(c), y0)
+            }
+            Formulation::Spherical => {
+                validate::<Spherical>(earth, launch, vehicle, model)?;
+                let c = Context::new(earth, atmosphere, launch, vehicle, guidance, model);
+                let y0 = c.initial_state(launch);
+                (AnyContext::Spherical(c), y0)
+            }
+        };
+        Ok(Self {
+            ctx,
+            seg: Segment {
+                phase,
+                aero_on: true,
+                descent: false,
+            },
+            y0,
+        })
+    }
+
+    /// The same with the aerodynamic forces switched on or off (off above the ceiling).
+    pub fn with_aero(mut self, aero_on: bool) -> Self {
+        self.seg.aero_on = aero_on;
+        self
+    }
+
+    /// The state at liftoff.
+    pub fn initial_state(&self) -> State {
+        self.y0
+    }
+}
+
+impl OdeSystem<STATE_DIM> for FlightRhs<'_> {
+    fn rhs(&mut self, t: f64, y: &State) -> State {
+        match &self.ctx {
+            AnyContext::Cartesian(c) => c.derivative(self.seg, t, y),
+            AnyContext::Spherical(c) => c.derivative(self.seg, t, y),
+        }
+    }
+}

@@ -1,0 +1,138 @@
+//! The vehicle as the dynamics sees it, and the launch conditions.
+
+use std::sync::Arc;
+
+use super::propulsion::Motor;
+use crate::frames::{LaunchFrame, SphericalState};
+use crate::models::AeroModel;
+use crate::{DynamicsError, Earth, Epoch, require};
+
+/// The vehicle as the dynamics sees it.
+#[derive(Clone)]
+pub struct Vehicle {
+    /// Liftoff mass m0, kg.
+    pub liftoff_mass_kg: f64,
+    /// Motor.
+    pub motor: Motor,
+    /// Mass that coasts after burnout (the ogive: m_U + m_aux), kg.
+    pub coast_mass_kg: f64,
+    /// Aerodynamics of the whole vehicle (powered phase).
+    pub aero_powered: Arc<dyn AeroModel>,
+    /// Aerodynamics of the ogive (coast phase).
+    pub aero_coast: Arc<dyn AeroModel>,
+}
+
+impl std::fmt::Debug for Vehicle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Vehicle")
+            .field("liftoff_mass_kg", &self.liftoff_mass_kg)
+            .field("motor", &self.motor)
+            .field("coast_mass_kg", &self.coast_mass_kg)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Vehicle {
+    /// Checks the masses and the motor: m0 finite and > 0, the motor's own checks
+    /// ([`Motor::validate`]), m_p below m0, and 0 < coast mass <= m0 - m_p.
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        let m0 = self.liftoff_mass_kg;
+        require(
+            m0.is_finite() && m0 > 0.0,
+            "vehicle.liftoff_mass_kg",
+            m0,
+            "finite and > 0",
+        )?;
+        self.motor.validate()?;
+        let mp = self.motor.propellant_kg();
+        require(mp < m0, "motor.propellant_kg", mp, "below the liftoff mass")?;
+        let mc = self.coast_mass_kg;
+        require(
+            mc.is_finite() && mc > 0.0 && mc <= m0 - mp,
+            "vehicle.coast_mass_kg",
+            mc,
+            "> 0 and at most the burnout mass (liftoff mass - propellant)",
+        )
+    }
+}
+
+/// Launch conditions (paper Table 4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Launch {
+    /// Launch epoch (UTC).
+    pub epoch: Epoch,
+    /// Geocentric latitude of the site, rad.
+    pub latitude_rad: f64,
+    /// Longitude of the site, rad.
+    pub longitude_rad: f64,
+    /// Altitude of the vehicle at t = 0 above the sphere, m (Table 4: 1 m).
+    pub altitude_m: f64,
+    /// Initial relative flight-path angle gamma_R0, rad (Table 4: 86 deg).
+    pub elevation_rad: f64,
+    /// Initial relative heading zeta_R0 from east towards north, rad (Table 4: 0, east).
+    pub heading_rad: f64,
+    /// Initial relative speed, m/s (Table 4: 8 m/s).
+    pub speed_m_s: f64,
+}
+
+impl Launch {
+    /// Checks the ranges: altitude and speed finite and >= 0, |latitude| < pi/2, |elevation|
+    /// <= pi/2, longitude and heading finite. (The spherical formulation adds its own limits,
+    /// see [`super::layout::Layout::check_launch`].)
+    pub fn validate(&self) -> Result<(), DynamicsError> {
+        let nonneg = |x: f64| x.is_finite() && x >= 0.0;
+        require(
+            nonneg(self.altitude_m),
+            "launch.altitude_m",
+            self.altitude_m,
+            "finite and >= 0",
+        )?;
+        require(
+            nonneg(self.speed_m_s),
+            "launch.speed_m_s",
+            self.speed_m_s,
+            "finite and >= 0",
+        )?;
+        require(
+            self.latitude_rad.abs() < std::f64::consts::FRAC_PI_2,
+            "launch.latitude_rad",
+            self.latitude_rad,
+            "in (-pi/2, pi/2)",
+        )?;
+        require(
+            self.longitude_rad.is_finite(),
+            "launch.longitude_rad",
+            self.longitude_rad,
+            "finite",
+        )?;
+        require(
+            self.elevation_rad.abs() <= std::f64::consts::FRAC_PI_2,
+            "launch.elevation_rad",
+            self.elevation_rad,
+            "in [-pi/2, pi/2]",
+        )?;
+        require(
+            self.heading_rad.is_finite(),
+            "launch.heading_rad",
+            self.heading_rad,
+            "finite",
+        )
+    }
+
+    /// The launch frame of the site at the launch epoch (theta_G0 = GMST of the epoch).
+    pub fn frame(&self) -> LaunchFrame {
+        LaunchFrame::new(self.latitude_rad, self.longitude_rad, &self.epoch)
+    }
+
+    /// The relative state at t = 0 in the paper's spherical variables (Table 4).
+    pub fn initial_spherical_state(&self, earth: &Earth) -> SphericalState {
+        SphericalState {
+            r_m: earth.radius_m + self.altitude_m,
+            lon_rad: self.longitude_rad,
+            lat_rad: self.latitude_rad,
+            gamma_rad: self.elevation_rad,
+            v_m_s: self.speed_m_s,
+            zeta_rad: self.heading_rad,
+        }
+    }
+}

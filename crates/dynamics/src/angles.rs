@@ -38,12 +38,7 @@ use crate::frames::{Dcm, dcm_ba_from_aba, r1, r3};
 /// Below this value of cos(theta) the attitude angles are treated as gimbal-locked.
 const GIMBAL_LOCK_COS: f64 = 1e-12;
 
-/// Wraps an angle into (-pi, pi].
-pub fn wrap_pi(x_rad: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let y = x_rad.rem_euclid(TAU); // [0, 2 pi)
-    if y > PI { y - TAU } else { y }
-}
+pub use crate::wrap::wrap_pi;
 
 /// atan2 mapped into (-pi, pi] (atan2 may return -pi for a -0.0 argument).
 fn atan2_pi(y: f64, x: f64) -> f64 {

@@ -37,21 +37,21 @@ pub struct Earth {
 impl Earth {
     /// Checks that the radius and the gravitational parameter are finite and positive and the
     /// rotation rate finite.
-    pub fn validate(&self) -> Result<(), crate::DynamicsError> {
+    pub fn validate(&self) -> Result<(), crate::error::DynamicsError> {
         let pos = |x: f64| x.is_finite() && x > 0.0;
-        crate::require(
+        crate::error::require(
             pos(self.radius_m),
             "earth.radius_m",
             self.radius_m,
             "finite and > 0",
         )?;
-        crate::require(
+        crate::error::require(
             pos(self.mu_m3_s2),
             "earth.mu_m3_s2",
             self.mu_m3_s2,
             "finite and > 0",
         )?;
-        crate::require(
+        crate::error::require(
             self.omega_rad_s.is_finite(),
             "earth.omega_rad_s",
             self.omega_rad_s,

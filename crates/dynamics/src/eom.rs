@@ -4,12 +4,12 @@
 //! value (thrust and aerodynamic force vectors in ECEF, and the mass flow), so they can be
 //! compared term by term:
 //!
-//! - [`Formulation::Cartesian`](crate::flight::Formulation) (the default; the state layout
-//!   [`flight::layout::Cartesian`](crate::flight::layout::Cartesian)):
+//! - `flight::Formulation::Cartesian` (the default; the state layout
+//!   `flight::layout::Cartesian`):
 //!   `y = (r_ecef_m, v_rel_ecef_m_s, mass_kg)`, with
 //!   `dv/dt = g + T/m + A/m - 2 omega x v - omega x (omega x r)` (no singularity);
-//! - [`Formulation::Spherical`](crate::flight::Formulation) (the layout
-//!   [`flight::layout::Spherical`](crate::flight::layout::Spherical)): the paper's eq. (22),
+//! - `flight::Formulation::Spherical` (the layout `flight::layout::Spherical`): the paper's
+//!   eq. (22),
 //!   `y = (r, lambda_G, La, gamma_R, v_R, zeta_R, mass_kg)`, singular at gamma_R = +-90 deg
 //!   (`1/cos gamma_R` in the zeta_R equation) and at v_R = 0 (`1/v_R` in the gamma_R and
 //!   zeta_R equations), READING.md item 11.
@@ -20,8 +20,8 @@
 
 use nalgebra::Vector3;
 
-use crate::Earth;
 use crate::angles;
+use crate::earth::Earth;
 use crate::frames::{Dcm, SphericalState, dcm_ecef_from_eci, dcm_rv_from_ecef};
 use crate::models::AeroModel;
 use atmosphere::Properties;

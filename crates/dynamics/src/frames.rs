@@ -135,7 +135,7 @@ pub fn elevation_azimuth_from_up_east_north(v_uen: &Vector3<f64>) -> (f64, f64) 
     let horizontal = v_uen.y.hypot(v_uen.z);
     let elevation = v_uen.x.atan2(horizontal);
     let azimuth = if horizontal > 0.0 {
-        crate::angles::wrap_pi(v_uen.y.atan2(v_uen.z))
+        crate::wrap::wrap_pi(v_uen.y.atan2(v_uen.z))
     } else {
         0.0
     };
@@ -155,7 +155,7 @@ pub struct LaunchFrame {
 
 impl LaunchFrame {
     /// From the site and the launch epoch (theta_G0 = GMST of the epoch).
-    pub fn new(latitude_rad: f64, longitude_rad: f64, epoch: &crate::Epoch) -> Self {
+    pub fn new(latitude_rad: f64, longitude_rad: f64, epoch: &crate::time::Epoch) -> Self {
         Self {
             latitude_rad,
             longitude_rad,
@@ -166,7 +166,7 @@ impl LaunchFrame {
     /// Inertial longitude of the site at the launch instant, lambda_aL = longitude + theta_G0,
     /// rad in (-pi, pi].
     pub fn inertial_longitude_rad(&self) -> f64 {
-        crate::angles::wrap_pi(self.longitude_rad + self.theta_g0_rad)
+        crate::wrap::wrap_pi(self.longitude_rad + self.theta_g0_rad)
     }
 
     /// ALI (r_0, E_0, N_0) from ECI: R2(-L_L) R3(lambda_aL).
@@ -247,7 +247,7 @@ impl SphericalState {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::angles::wrap_pi;
+    use crate::wrap::wrap_pi;
     use std::f64::consts::{FRAC_PI_2, PI};
 
     const TOL: f64 = 1e-13;
@@ -352,7 +352,7 @@ mod tests {
 
     #[test]
     fn ali_is_lh_of_the_site_at_launch_and_li_is_ned() {
-        let epoch = crate::Epoch::from_utc(2026, 3, 20, 9, 0, 0.0).unwrap();
+        let epoch = crate::time::Epoch::from_utc(2026, 3, 20, 9, 0, 0.0).unwrap();
         let (lat, lon) = ((-2.938f64).to_radians(), 40.213f64.to_radians());
         let lf = LaunchFrame::new(lat, lon, &epoch);
         assert_same(

@@ -1,7 +1,7 @@
 //! Launch epochs (UTC) and Greenwich sidereal angle.
 //!
 
-use crate::DynamicsError;
+use crate::error::DynamicsError;
 
 /// A UTC instant, stored as a Julian date split in two parts for precision.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,7 +145,7 @@ impl Epoch {
         let turns_deg = (d_int.rem_euclid(1.0) + f) * 360.0; // 360 d mod 360
         let deg = 280.460_618_37 + turns_deg + 0.985_647_366_29 * d + 0.000_387_933 * t * t
             - t * t * t / 38_710_000.0;
-        crate::angles::wrap_pi(deg.to_radians())
+        crate::wrap::wrap_pi(deg.to_radians())
     }
 }
 
@@ -214,7 +214,7 @@ mod tests {
             );
         }
         let dt = 100.0;
-        let rate = crate::angles::wrap_pi(e.plus_seconds(dt).gmst_rad() - e.gmst_rad()) / dt;
+        let rate = crate::wrap::wrap_pi(e.plus_seconds(dt).gmst_rad() - e.gmst_rad()) / dt;
         assert!(
             (rate - 7.292_115_9e-5).abs() < 1e-11,
             "rate expected 7.2921159e-5 rad/s, got {rate}, threshold 1e-11"

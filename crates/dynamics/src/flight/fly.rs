@@ -10,9 +10,10 @@ use super::rhs::{Context, Rhs, Segment, validate};
 use super::sample::Sample;
 use super::summary::{Extremum, MicrogravityLog, Summary, Trace};
 use super::vehicle::{Launch, Vehicle};
+use crate::earth::Earth;
 use crate::eom::{STATE_DIM, State};
+use crate::error::DynamicsError;
 use crate::models::{Guidance, Phase};
-use crate::{DynamicsError, Earth};
 use atmosphere::Atmosphere;
 
 /// A complete flight.

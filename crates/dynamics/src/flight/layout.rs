@@ -7,9 +7,10 @@ use nalgebra::Vector3;
 use super::model::{FlightModel, Formulation};
 use super::vehicle::Launch;
 use crate::angles::wrap_pi;
+use crate::earth::Earth;
 use crate::eom::{self, CartesianState, Forces, SphericalInputs, State};
+use crate::error::{DynamicsError, require};
 use crate::frames::SphericalState;
-use crate::{DynamicsError, Earth, require};
 
 /// A decoded state: the same quantities whatever the layout.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -205,7 +206,7 @@ impl Layout for Spherical {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Epoch;
+    use crate::time::Epoch;
 
     fn launch() -> Launch {
         Launch {

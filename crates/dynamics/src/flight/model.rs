@@ -1,7 +1,7 @@
 //! What a flight is made of (the physics: [`FlightModel`]) and what is kept of it (the
 //! recording: [`Recording`]).
 
-use crate::{DynamicsError, require};
+use crate::error::{DynamicsError, require};
 
 /// Which equations are integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -3,7 +3,7 @@
 
 pub mod eng;
 
-use crate::{DynamicsError, require};
+use crate::error::{DynamicsError, require};
 
 /// A tabulated thrust curve, checked once when it is built: times from 0, strictly increasing,
 /// thrust finite and >= 0, a positive propellant mass and a positive total impulse (stored).

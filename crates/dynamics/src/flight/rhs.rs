@@ -10,10 +10,11 @@ use ode::OdeSystem;
 use super::layout::{Cartesian, Decoded, Layout, Spherical};
 use super::model::{FlightModel, Formulation};
 use super::vehicle::{Launch, Vehicle};
+use crate::earth::Earth;
 use crate::eom::{self, AeroForce, Forces, STATE_DIM, State};
+use crate::error::DynamicsError;
 use crate::frames::{self, Dcm};
 use crate::models::{AeroModel, Guidance, GuidanceInput, Phase};
-use crate::{DynamicsError, Earth};
 use atmosphere::Atmosphere;
 
 /// One segment of the integration: a phase with the aerodynamics on or off.

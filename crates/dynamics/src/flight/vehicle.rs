@@ -3,9 +3,11 @@
 use std::sync::Arc;
 
 use super::propulsion::Motor;
+use crate::earth::Earth;
+use crate::error::{DynamicsError, require};
 use crate::frames::{LaunchFrame, SphericalState};
 use crate::models::AeroModel;
-use crate::{DynamicsError, Earth, Epoch, require};
+use crate::time::Epoch;
 
 /// The vehicle as the dynamics sees it.
 #[derive(Clone)]

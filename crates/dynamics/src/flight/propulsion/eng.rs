@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use super::ThrustCurve;
-use crate::DynamicsError;
+use crate::error::DynamicsError;
 
 /// A thrust curve as read from a `.eng` file, with its header.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,6 +1,6 @@
 //! The continuous extension (dense output) of one accepted Dormand–Prince step.
 
-use crate::Vector;
+use crate::system::Vector;
 
 /// The continuous extension of one accepted step, valid on `[t_start, t_end]`.
 ///

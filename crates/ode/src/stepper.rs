@@ -3,8 +3,11 @@
 //! version of 2004) step for step, so that step counts can be compared with it.
 
 use crate::dense::DenseOutput;
+use crate::error::OdeError;
+use crate::options::Options;
+use crate::stats::Stats;
+use crate::system::{OdeSystem, Vector};
 use crate::tableau::*;
-use crate::{OdeError, OdeSystem, Options, Stats, Vector};
 
 /// The unit round-off `dopri5.f` uses by default (WORK(1) = 2.3D-16).
 const UROUND: f64 = 2.3e-16;
@@ -349,4 +352,4 @@ impl<const N: usize> Stepper<N> {
     }
 }
 
-use crate::Controller;
+use crate::options::Controller;

@@ -6,7 +6,7 @@ use super::events::{Crossing, EventKind, FlightEvent, Sides, segment_events};
 use super::layout::{Cartesian, Layout, Spherical};
 use super::model::{DescentAttitude, FlightModel, Formulation, Recording, StopAt};
 use super::peaks::{Peak, PeakTracker};
-use super::rhs::{Context, Rhs, Segment, validate};
+use super::rhs::{Context, Rhs, Segment, validate as validate_in};
 use super::sample::Sample;
 use super::summary::{Extremum, MicrogravityLog, Summary, Trace};
 use super::vehicle::{Launch, Vehicle};
@@ -60,6 +60,23 @@ pub fn fly(
     }
 }
 
+/// Checks every input of [`fly`] in the order of its error reports: the Earth, the vehicle, the
+/// launch, the formulation's limits on the launch (eq. 22 is singular at |gamma_R| = pi/2 and
+/// v_R = 0), the model, the recording.
+pub fn validate(
+    earth: &Earth,
+    launch: &Launch,
+    vehicle: &Vehicle,
+    model: &FlightModel,
+    recording: &Recording,
+) -> Result<(), DynamicsError> {
+    match model.formulation {
+        Formulation::Cartesian => validate_in::<Cartesian>(earth, launch, vehicle, model)?,
+        Formulation::Spherical => validate_in::<Spherical>(earth, launch, vehicle, model)?,
+    }
+    recording.validate()
+}
+
 /// [`fly`] in the layout `L`.
 fn fly_in<L: Layout>(
     earth: &Earth,
@@ -70,7 +87,7 @@ fn fly_in<L: Layout>(
     model: &FlightModel,
     recording: &Recording,
 ) -> Result<Flight, DynamicsError> {
-    validate::<L>(earth, launch, vehicle, model)?;
+    validate_in::<L>(earth, launch, vehicle, model)?;
     recording.validate()?;
     let ctx = Context::<L>::new(earth, atmosphere, launch, vehicle, guidance, model);
     let mut flyer = Flyer::start(&ctx, launch, *recording);

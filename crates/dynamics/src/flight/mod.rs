@@ -38,7 +38,7 @@ pub mod vehicle;
 
 pub use crate::models::Phase;
 pub use events::{EventKind, FlightEvent};
-pub use fly::{Flight, fly};
+pub use fly::{Flight, fly, validate};
 pub use model::{DescentAttitude, FlightModel, Formulation, Recording, StopAt};
 pub use propulsion::eng::{EngCurve, EngError};
 pub use propulsion::{Motor, ThrustCurve};

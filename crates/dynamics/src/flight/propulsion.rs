@@ -188,7 +188,7 @@ impl Motor {
     }
 
     /// Times inside (0, t_B) where the thrust has a kink (the curve's knots).
-    pub fn knots(&self) -> Vec<f64> {
+    pub(crate) fn knots(&self) -> Vec<f64> {
         match self {
             Motor::Constant { .. } => Vec::new(),
             Motor::Curve(curve) => {

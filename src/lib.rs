@@ -5,7 +5,6 @@
 
 pub mod cli;
 pub mod commands;
-pub mod eng;
 pub mod mission;
 pub mod nose_flow_store;
 pub mod outputs;

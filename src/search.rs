@@ -6,7 +6,7 @@ use aero::AeroTable;
 use anyhow::Result;
 use design::{AeroSource as DesignAero, DesignProblem, Scenario};
 use dynamics::Earth;
-use dynamics::flight::{Flight, FlightOptions, StopAt, Vehicle};
+use dynamics::flight::{Flight, Recording, StopAt, Vehicle};
 
 pub use design::{
     ActiveConstraint, Evaluation, Evaluator, GridPoint, NoOptimum, Optimum, Outcome, Tables,
@@ -38,15 +38,6 @@ pub struct Prepared {
     pub sized: Option<sizing::SizedRocket>,
 }
 
-/// The flight options of a mission.
-pub fn flight_options(
-    mission: &Mission,
-    stop_at: StopAt,
-    sample_interval_s: Option<f64>,
-) -> FlightOptions {
-    mission.flight_options(stop_at, sample_interval_s)
-}
-
 impl SearchContext {
     /// Builds the design problem of a mission (reads an imported table, builds the guidance).
     pub fn new(mission: Mission) -> Result<Self> {
@@ -71,7 +62,7 @@ impl SearchContext {
             Earth::SPHERICAL,
             mission.launch,
             &mission.guidance,
-            flight_options(&mission, StopAt::Impact, None),
+            mission.flight.clone(),
         )?;
         let d = &mission.design;
         let space = design::DesignSpace {
@@ -201,9 +192,12 @@ impl SearchContext {
         stop_at: StopAt,
         sample_interval_s: Option<f64>,
     ) -> Result<Flight> {
-        Ok(self
-            .problem
-            .scenario
-            .fly(&prepared.vehicle, stop_at, sample_interval_s)?)
+        Ok(self.problem.scenario.fly(
+            &prepared.vehicle,
+            &Recording {
+                stop_at,
+                sample_interval_s,
+            },
+        )?)
     }
 }

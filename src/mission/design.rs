@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use aero::TableAxes;
-use dynamics::flight::{FlightOptions, Formulation, Launch, StopAt};
+use dynamics::flight::{FlightModel, Formulation, Launch};
 
 use super::check::Validator;
 use super::file::{AeroFile, AeroSourceFile, DesignFile, FlightFile, ImportFile, OutputFile};
@@ -130,15 +130,9 @@ impl Validator<'_> {
         (source, axes)
     }
 
-    /// `[flight]`: the flight physics, in the dynamics crate's type.
-    ///
-    /// MERGE: this is the one place that fills the physics fields of `FlightOptions`; it
-    /// becomes `-> FlightModel` when the dynamics crate splits the options.
-    pub(super) fn flight_model(
-        &mut self,
-        f: &FlightFile,
-        launch: Option<&Launch>,
-    ) -> FlightOptions {
+    /// `[flight]`: the flight physics, in the dynamics crate's type (the one place that fills
+    /// it; what a flight records is chosen per command).
+    pub(super) fn flight_model(&mut self, f: &FlightFile, launch: Option<&Launch>) -> FlightModel {
         if f.formulation == Formulation::Spherical
             && launch.is_some_and(|l| {
                 l.elevation_rad >= std::f64::consts::FRAC_PI_2 - 1e-9 || l.speed_m_s <= 0.0
@@ -151,7 +145,7 @@ impl Validator<'_> {
                     .into(),
             );
         }
-        FlightOptions {
+        FlightModel {
             formulation: f.formulation,
             rtol: self.check("flight.rtol", f.rtol, &r::RTOL),
             atol_position_m: self.check(
@@ -179,9 +173,6 @@ impl Validator<'_> {
                 ),
             max_time_s: self.check("flight.max_time_s", f.max_time_s, &r::MAX_TIME_S),
             descent_attitude: f.descent_attitude,
-            // the recording: chosen per command (Mission::flight_options)
-            stop_at: StopAt::Impact,
-            sample_interval_s: None,
         }
     }
 

@@ -456,10 +456,7 @@ enum DescentAttitudeDef {
     Guidance,
 }
 
-/// `[flight]`: every key optional.
-///
-/// MERGE: these physics defaults belong to the dynamics crate's `FlightModel` (being split out
-/// of `FlightOptions`); they are written here, once, until it has a `Default`.
+/// `[flight]`: every key optional (defaults: the dynamics crate's paper setting).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FlightFile {
@@ -487,18 +484,20 @@ pub struct FlightFile {
 }
 
 impl Default for FlightFile {
+    /// The dynamics crate's defaults, [`dynamics::flight::FlightModel::paper`], in the file's
+    /// units.
     fn default() -> Self {
+        let m = dynamics::flight::FlightModel::paper();
         Self {
-            formulation: dynamics::flight::Formulation::Cartesian,
-            rtol: 1e-9,
-            atol_position_m: 1e-3,
-            atol_velocity_m_s: 1e-6,
-            atol_mass_kg: 1e-6,
-            // paper 4.2 and 4: 100 km for both
-            aero_ceiling_km: 100.0,
-            microgravity_altitude_km: 100.0,
-            max_time_s: 3600.0,
-            descent_attitude: dynamics::flight::DescentAttitude::Weathervane,
+            formulation: m.formulation,
+            rtol: m.rtol,
+            atol_position_m: m.atol_position_m,
+            atol_velocity_m_s: m.atol_velocity_m_s,
+            atol_mass_kg: m.atol_mass_kg,
+            aero_ceiling_km: m.aero_ceiling_m / 1e3,
+            microgravity_altitude_km: m.microgravity_altitude_m / 1e3,
+            max_time_s: m.max_time_s,
+            descent_attitude: m.descent_attitude,
         }
     }
 }

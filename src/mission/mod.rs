@@ -5,7 +5,7 @@
 //!    choice, read one section at a time (`read.rs`) so that a typo in a physics input fails
 //!    instead of falling back to a default, and every section's problems are reported.
 //! 2. [`Mission`]: validated, in SI units and radians, in the downstream crates' types
-//!    (`dynamics::flight::Launch`, `guidance::GuidanceSpec`, `dynamics::flight::FlightOptions`,
+//!    (`dynamics::flight::Launch`, `guidance::GuidanceSpec`, `dynamics::flight::FlightModel`,
 //!    `aero::Configuration`, `aero::import::Format`). [`Mission::from_toml`] is pure (text in,
 //!    mission out) and reports every problem it finds, each with the file, line and column, the
 //!    key path, the bad value and the allowed range (declared in [`ranges`]).

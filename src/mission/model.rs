@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use aero::TableAxes;
-use dynamics::flight::{FlightOptions, Launch, StopAt};
+use dynamics::flight::{FlightModel, Launch};
 use guidance::GuidanceSpec;
 
 /// How the vehicle is defined.
@@ -150,12 +150,9 @@ pub struct Mission {
     pub aero_source: AeroSource,
     /// Aerodynamic table axes (predicted tables).
     pub aero_axes: TableAxes,
-    /// The flight physics: formulation, tolerances, ceilings, descent attitude.
-    ///
-    /// MERGE: this is the dynamics crate's `FlightModel` once `FlightOptions` is split; until
-    /// then its recording fields hold `StopAt::Impact` and no sampling, and every command picks
-    /// its own through [`Mission::flight_options`].
-    pub flight: FlightOptions,
+    /// The flight physics: formulation, tolerances, ceilings, descent attitude (what a flight
+    /// records is chosen per command).
+    pub flight: FlightModel,
     /// Output settings.
     pub output: OutputSettings,
 }
@@ -164,15 +161,6 @@ impl Mission {
     /// The directory the mission file is in (relative input paths are resolved from it).
     pub fn base_dir(&self) -> &Path {
         self.path.parent().unwrap_or(Path::new("."))
-    }
-
-    /// The mission's flight physics with a recording: where to stop and how often to sample.
-    pub fn flight_options(&self, stop_at: StopAt, sample_interval_s: Option<f64>) -> FlightOptions {
-        FlightOptions {
-            stop_at,
-            sample_interval_s,
-            ..self.flight.clone()
-        }
     }
 }
 

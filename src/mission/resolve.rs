@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use aero::AeroTable;
 use dynamics::flight::Motor;
+use dynamics::flight::propulsion::eng::{EngCurve, EngError};
 
 use super::check::Validator;
 use super::error::MissionError;
@@ -22,12 +23,9 @@ pub struct Resolved {
     pub imported: Option<Arc<AeroTable>>,
 }
 
-/// A RASP `.eng` thrust curve: its times, thrusts and propellant mass.
-///
-/// MERGE: the one call of the `.eng` parser; repoint it when the parser moves to `dynamics`.
-pub fn read_thrust_curve(path: &Path) -> anyhow::Result<(Vec<f64>, Vec<f64>, f64)> {
-    let c = crate::eng::read(path)?;
-    Ok((c.time_s, c.thrust_n, c.propellant_kg))
+/// A RASP `.eng` thrust curve (the one call of the dynamics crate's reader).
+pub fn read_thrust_curve(path: &Path) -> Result<EngCurve, EngError> {
+    dynamics::flight::propulsion::eng::read(path)
 }
 
 impl Mission {
@@ -46,9 +44,10 @@ impl Mission {
                     propellant_kg: e.propellant_kg,
                 }),
                 MotorSpec::Curve { path } => match read_thrust_curve(path) {
-                    Ok((_, _, curve_kg))
-                        if (curve_kg - e.propellant_kg).abs() > 0.01 * e.propellant_kg =>
-                    {
+                    Ok(EngCurve {
+                        propellant_kg: curve_kg,
+                        ..
+                    }) if (curve_kg - e.propellant_kg).abs() > 0.01 * e.propellant_kg => {
                         v.problem(
                             "vehicle.explicit.mass.propellant_kg",
                             format!(
@@ -61,13 +60,15 @@ impl Mission {
                         );
                         None
                     }
-                    Ok((time_s, thrust_n, _)) => Some(Motor::Curve {
-                        time_s,
-                        thrust_n,
-                        propellant_kg: e.propellant_kg,
-                    }),
+                    Ok(curve) => match curve.into_thrust_curve(e.propellant_kg) {
+                        Ok(c) => Some(Motor::Curve(c)),
+                        Err(err) => {
+                            v.problem("vehicle.explicit.motor.file", err.to_string());
+                            None
+                        }
+                    },
                     Err(err) => {
-                        v.problem("vehicle.explicit.motor.file", format!("{err:#}"));
+                        v.problem("vehicle.explicit.motor.file", err.to_string());
                         None
                     }
                 },

@@ -1,7 +1,6 @@
 //! Calibration of the specific impulse on a published optimum (READING.md item 5: the paper
 //! never states its Isp).
 
-use crate::optimise::brent_root;
 use crate::{DesignError, DesignProblem, Evaluator};
 
 /// The bracket searched for the specific impulse, s.
@@ -41,5 +40,5 @@ pub fn calibrate_isp(
             at_max_s: fb,
         });
     }
-    brent_root(f, (a, fa), (b, fb), ISP_TOLERANCE_S)
+    numeric::root::try_brent_after(f, a, fa, b, fb, ISP_TOLERANCE_S)
 }

@@ -5,7 +5,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use aero::AeroTable;
-use dynamics::flight::{EventKind, Flight, Motor, StopAt, Summary, Vehicle};
+use dynamics::flight::{EventKind, Flight, Motor, Recording, StopAt, Summary, Vehicle};
 use serde::Serialize;
 
 use crate::{AeroSource, DesignError, DesignProblem};
@@ -61,6 +61,14 @@ impl Evaluation {
     /// Delta T_mg, s.
     pub fn microgravity_s(&self) -> f64 {
         self.summary.microgravity_s
+    }
+}
+
+/// Events only, until `stop_at` (what the search needs of a flight).
+fn events_until(stop_at: StopAt) -> Recording {
+    Recording {
+        stop_at,
+        sample_interval_s: None,
     }
 }
 
@@ -184,16 +192,9 @@ impl<'p> Evaluator<'p> {
     }
 
     /// Flies a vehicle of this problem (counted).
-    pub fn fly(
-        &self,
-        vehicle: &Vehicle,
-        stop_at: StopAt,
-        sample_interval_s: Option<f64>,
-    ) -> Result<Flight, DesignError> {
+    pub fn fly(&self, vehicle: &Vehicle, recording: &Recording) -> Result<Flight, DesignError> {
         self.flights.fetch_add(1, Ordering::Relaxed);
-        self.problem
-            .scenario
-            .fly(vehicle, stop_at, sample_interval_s)
+        self.problem.scenario.fly(vehicle, recording)
     }
 
     /// Sizes, flies to impact and summarises one configuration.
@@ -203,7 +204,7 @@ impl<'p> Evaluator<'p> {
         tables: &Tables,
     ) -> Result<Evaluation, DesignError> {
         let prepared = self.prepare(design, tables)?;
-        let flight = self.fly(&prepared.vehicle, StopAt::Impact, None)?;
+        let flight = self.fly(&prepared.vehicle, &events_until(StopAt::Impact))?;
         Ok(self.evaluation(design, &prepared.sized, &flight))
     }
 
@@ -267,7 +268,7 @@ impl<'p> Evaluator<'p> {
         };
         let tables = self.tables_memo(length_m, diameter_m)?;
         let prepared = self.prepare(&design, &tables)?;
-        let flight = self.fly(&prepared.vehicle, StopAt::MicrogravityEnd, None)?;
+        let flight = self.fly(&prepared.vehicle, &events_until(StopAt::MicrogravityEnd))?;
         Ok(flight.summary.microgravity_s)
     }
 }

@@ -13,7 +13,7 @@
 //!
 //! ```no_run
 //! use design::{AeroSource, DesignProblem, DesignSpace, Evaluator, Outcome, Scenario};
-//! use dynamics::flight::{FlightOptions, Launch};
+//! use dynamics::flight::{FlightModel, Launch};
 //! use dynamics::{Earth, Epoch};
 //!
 //! let launch = Launch {
@@ -29,7 +29,7 @@
 //!     Earth::SPHERICAL,
 //!     launch,
 //!     &guidance::GuidanceSpec::NearRadial(None),
-//!     FlightOptions::paper(),
+//!     FlightModel::paper(),
 //! )
 //! .unwrap();
 //! let space = DesignSpace {

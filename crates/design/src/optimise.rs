@@ -13,7 +13,8 @@
 //!    golden-section search, if the volume falls just off the bound (a tangency) or no point of
 //!    the bound reaches the target.
 //!
-//! Every loop is bounded, whatever the tolerances and bounds.
+//! Every loop is bounded, whatever the tolerances and bounds; the root and minimum finders are
+//! the `numeric` crate's.
 
 use std::cell::Cell;
 
@@ -77,10 +78,6 @@ pub enum Outcome {
     Unreachable(NoOptimum),
 }
 
-/// Most iterations of any refinement loop (golden section, bisection); each halves or shrinks
-/// its bracket, so a tolerance above round-off is reached long before.
-const MAX_ITERATIONS: usize = 200;
-
 /// Steps of the walk up in d from the slender bound before bisection.
 const CONTOUR_WALK_STEPS: f64 = 12.0;
 
@@ -128,10 +125,12 @@ impl Job<'_, '_> {
         }
         let (la, ta) = samples[i - 1];
         let (lb, tb) = samples[i];
-        let l = brent_root(
-            |l| Ok(self.microgravity_s(l, l / smax)? - self.target_s),
-            (la, ta - self.target_s),
-            (lb, tb - self.target_s),
+        let l = numeric::root::try_brent_after(
+            |l| Ok::<_, DesignError>(self.microgravity_s(l, l / smax)? - self.target_s),
+            la,
+            ta - self.target_s,
+            lb,
+            tb - self.target_s,
             space.length_tolerance_m * 0.2,
         )?;
         Ok(Some(l))
@@ -156,19 +155,13 @@ impl Job<'_, '_> {
             }
             d = (d + step).min(d_hi);
             if self.reaches(length_m, d)? {
-                let (mut a, mut b) = (prev, d);
-                for _ in 0..MAX_ITERATIONS {
-                    if !(b - a > 0.5 * d_tol) {
-                        break;
-                    }
-                    let m = 0.5 * (a + b);
-                    if self.reaches(length_m, m)? {
-                        b = m
-                    } else {
-                        a = m
-                    }
-                }
-                return Ok(Some(b));
+                let d = numeric::root::try_bisect_threshold(
+                    |m| self.reaches(length_m, m),
+                    prev,
+                    d,
+                    0.5 * d_tol,
+                )?;
+                return Ok(Some(d));
             }
             prev = d;
         }
@@ -180,37 +173,19 @@ impl Job<'_, '_> {
     fn golden_volume_search(&self, length_m: f64) -> Result<(f64, Option<f64>), DesignError> {
         let space = &self.evaluator.problem().space;
         let (l_lo, l_hi) = grid_span(&space.lengths_m);
-        let mut a = (length_m - 0.35 * length_m).max(l_lo);
-        let mut b = length_m.min(l_hi);
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        let cost = |l: f64| -> Result<f64, DesignError> {
-            Ok(self
-                .contour_diameter(l)?
-                .map_or(f64::INFINITY, |d| volume(l, d)))
-        };
-        let mut x1 = b - phi * (b - a);
-        let mut x2 = a + phi * (b - a);
-        let mut f1 = cost(x1)?;
-        let mut f2 = cost(x2)?;
-        for _ in 0..MAX_ITERATIONS {
-            if !(b - a > space.length_tolerance_m) {
-                break;
-            }
-            if f1 <= f2 {
-                b = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = b - phi * (b - a);
-                f1 = cost(x1)?;
-            } else {
-                a = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = a + phi * (b - a);
-                f2 = cost(x2)?;
-            }
-        }
-        let l = 0.5 * (a + b);
+        let a = (length_m - 0.35 * length_m).max(l_lo);
+        let b = length_m.min(l_hi);
+        let l = numeric::minimize::try_golden_section_minimize(
+            |l| {
+                Ok::<_, DesignError>(
+                    self.contour_diameter(l)?
+                        .map_or(f64::INFINITY, |d| volume(l, d)),
+                )
+            },
+            a,
+            b,
+            space.length_tolerance_m,
+        )?;
         Ok((l, self.contour_diameter(l)?))
     }
 
@@ -233,43 +208,6 @@ fn grid_span(axis: &[f64]) -> (f64, f64) {
         axis.first().copied().unwrap_or(0.0),
         axis.last().copied().unwrap_or(0.0),
     )
-}
-
-/// Brent's root finder on a bracket (f of opposite signs at its ends) to `tol` in x, for a
-/// fallible function: the integrator crate's [`ode::root::brent_after`], stopped at the first
-/// error.
-pub(crate) fn brent_root(
-    mut f: impl FnMut(f64) -> Result<f64, DesignError>,
-    (a, fa): (f64, f64),
-    (b, fb): (f64, f64),
-    tol: f64,
-) -> Result<f64, DesignError> {
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    let mut error = None;
-    let root = ode::root::brent_after(
-        |x| match f(x) {
-            Ok(v) => v,
-            Err(e) => {
-                // A zero ends Brent's iteration at once; the error is returned below.
-                error.get_or_insert(e);
-                0.0
-            }
-        },
-        a,
-        fa,
-        b,
-        fb,
-        tol,
-    );
-    match error {
-        Some(e) => Err(e),
-        None => Ok(root),
-    }
 }
 
 /// Finds the minimum-volume configuration for one (payload, target), starting from the sweep.
@@ -370,20 +308,4 @@ pub fn optimise_all(
         .par_iter()
         .map(|&(m, t)| optimise(evaluator, grid, m, t))
         .collect()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn brent_root_finds_a_cubic_root() {
-        let f = |x: f64| Ok(x * x * x - 2.0 * x - 5.0);
-        let r = brent_root(f, (2.0, -1.0), (3.0, 16.0), 1e-12).unwrap();
-        // The classic root 2.0945514815423265 (Wallis).
-        assert!(
-            (r - 2.094_551_481_542_326_5).abs() < 1e-11,
-            "root {r}, expected 2.0945514815423265, threshold 1e-11"
-        );
-    }
 }

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use aero::{AeroTable, NoseWaveDrag, TableAxes};
 use atmosphere::Us76;
 use dynamics::Earth;
-use dynamics::flight::{Flight, FlightOptions, Launch, StopAt, Vehicle};
+use dynamics::flight::{Flight, FlightModel, Launch, Recording, Vehicle};
 use guidance::{GuidanceLaw, GuidanceSpec};
 
 use crate::DesignError;
@@ -23,9 +23,9 @@ pub struct Scenario {
     pub launch: Launch,
     /// The guidance law.
     pub guidance: GuidanceLaw,
-    /// The physics of the flight (formulation, tolerances, ceilings, descent attitude); its
-    /// stop condition and sampling are set per flight.
-    pub model: FlightOptions,
+    /// The physics of the flight (formulation, tolerances, ceilings, descent attitude); what
+    /// is recorded is chosen per flight.
+    pub model: FlightModel,
 }
 
 impl Scenario {
@@ -34,7 +34,7 @@ impl Scenario {
         earth: Earth,
         launch: Launch,
         spec: &GuidanceSpec,
-        model: FlightOptions,
+        model: FlightModel,
     ) -> Result<Self, DesignError> {
         let guidance = GuidanceLaw::build(spec, &launch)?;
         Ok(Self {
@@ -46,25 +46,16 @@ impl Scenario {
         })
     }
 
-    /// Flies `vehicle` until `stop_at`, sampled every `sample_interval_s` (None: events only).
-    pub fn fly(
-        &self,
-        vehicle: &Vehicle,
-        stop_at: StopAt,
-        sample_interval_s: Option<f64>,
-    ) -> Result<Flight, DesignError> {
-        let options = FlightOptions {
-            stop_at,
-            sample_interval_s,
-            ..self.model.clone()
-        };
+    /// Flies `vehicle`, keeping what `recording` asks for.
+    pub fn fly(&self, vehicle: &Vehicle, recording: &Recording) -> Result<Flight, DesignError> {
         Ok(dynamics::flight::fly(
             &self.earth,
             &self.atmosphere,
             &self.launch,
             vehicle,
             &self.guidance,
-            &options,
+            &self.model,
+            recording,
         )?)
     }
 }

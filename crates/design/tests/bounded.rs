@@ -2,7 +2,7 @@
 //! few ulp wide used to spin forever in the walk along the target contour).
 
 use design::{AeroSource, DesignProblem, DesignSpace, Evaluator, Outcome, Scenario};
-use dynamics::flight::{FlightOptions, Launch};
+use dynamics::flight::{FlightModel, Launch};
 use dynamics::{Earth, Epoch};
 
 fn problem(space: DesignSpace) -> DesignProblem {
@@ -20,7 +20,7 @@ fn problem(space: DesignSpace) -> DesignProblem {
             Earth::SPHERICAL,
             launch,
             &guidance::GuidanceSpec::NearRadial(None),
-            FlightOptions::paper(),
+            FlightModel::paper(),
         )
         .unwrap(),
         coefficients: sizing::Coefficients::paper(248.312),

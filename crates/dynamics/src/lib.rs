@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use std::sync::Arc;
-//! use dynamics::flight::{fly, FlightOptions, Launch, Motor, Vehicle};
+//! use dynamics::flight::{fly, FlightModel, Launch, Motor, Recording, Vehicle};
 //! use dynamics::{Earth, Epoch, FixedInertialAttitude, Vacuum};
 //!
 //! let epoch = Epoch::from_utc(2026, 3, 20, 9, 25, 0.0).unwrap();
@@ -35,7 +35,9 @@
 //!     aero_coast: Arc::new(Vacuum),
 //! };
 //! let atmosphere = atmosphere::Us76::new();
-//! let flight = fly(&Earth::SPHERICAL, &atmosphere, &launch, &vehicle, &guidance, &FlightOptions::paper())
+//! let model = FlightModel::paper();
+//! let recording = Recording::default(); // events only, up to the 100 km down-crossing
+//! let flight = fly(&Earth::SPHERICAL, &atmosphere, &launch, &vehicle, &guidance, &model, &recording)
 //!     .unwrap();
 //! assert!(flight.summary.microgravity_s > 600.0);
 //! ```
@@ -44,40 +46,16 @@
 pub mod angles;
 pub mod earth;
 pub mod eom;
+mod error;
 pub mod flight;
 pub mod frames;
 pub mod models;
 pub mod time;
+mod wrap;
 
 pub use atmosphere;
 pub use earth::Earth;
-pub use models::{AeroModel, FixedInertialAttitude, Guidance, GuidanceInput, Vacuum};
+pub use error::DynamicsError;
+pub use models::{AeroModel, FixedInertialAttitude, Guidance, GuidanceInput, Phase, Vacuum};
 pub use ode;
 pub use time::Epoch;
-
-/// Errors of the dynamics crate.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum DynamicsError {
-    /// The integrator failed.
-    #[error("integration failed in phase {phase}: {source}")]
-    Integration {
-        /// Flight phase.
-        phase: &'static str,
-        /// Cause.
-        #[source]
-        source: ode::OdeError,
-    },
-    /// An input is out of range.
-    #[error("invalid {what} = {value}: {allowed}")]
-    InvalidInput {
-        /// Which input.
-        what: &'static str,
-        /// Its value.
-        value: f64,
-        /// What is allowed.
-        allowed: &'static str,
-    },
-    /// A date or time that does not exist.
-    #[error("invalid epoch: {0}")]
-    InvalidEpoch(String),
-}

@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use srocket::mission::Mission;
-use srocket::search::SearchContext;
+use srocket::search::{Progress, SearchContext};
 
 fn mission(file: &str) -> Mission {
     Mission::load(
@@ -20,7 +20,7 @@ fn mission(file: &str) -> Mission {
 
 fn search(file: &str) -> usize {
     let ctx = SearchContext::new(mission(file)).unwrap();
-    let (_, result) = srocket::run::search(&ctx, true).unwrap();
+    let result = srocket::search::search(&ctx, &Progress::none()).unwrap();
     result.optima.len()
 }
 

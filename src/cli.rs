@@ -73,13 +73,13 @@ pub struct FlyArgs {
     /// Mission file (TOML).
     pub mission: PathBuf,
     /// Total length l, m (sized vehicles).
-    #[arg(long, short)]
+    #[arg(long, short, requires_all = ["diameter", "payload"])]
     pub length: Option<f64>,
     /// Diameter d, m (sized vehicles).
-    #[arg(long, short)]
+    #[arg(long, short, requires_all = ["length", "payload"])]
     pub diameter: Option<f64>,
     /// Payload m_U, kg (sized vehicles).
-    #[arg(long, short)]
+    #[arg(long, short, requires_all = ["length", "diameter"])]
     pub payload: Option<f64>,
     /// Guidance law override.
     #[arg(long, value_enum)]

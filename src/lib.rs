@@ -5,10 +5,12 @@
 
 pub mod cli;
 pub mod commands;
+pub mod error;
 pub mod mission;
 pub mod nose_flow_store;
 pub mod outputs;
+pub mod progress;
 pub mod report;
-pub mod run;
 pub mod search;
 pub mod staging;
+pub mod summary;

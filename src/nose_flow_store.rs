@@ -1,5 +1,5 @@
 //! The `srocket` command's store of Euler nose-flow nodes between runs: one small text file per
-//! node in the cache directory ([`crate::commands::nose_flow_cache_dir`]).
+//! node in the cache directory ([`cache_dir`]).
 //!
 //! A file is named after the node's key (`nose-euler-<fingerprint>-<shape>-k<node>.txt`: the
 //! fingerprint is the solver revision and a hash of its options and Mach nodes, so another
@@ -95,8 +95,28 @@ fn read_node(path: &Path) -> Option<NoseFlowNode> {
     (!node.mach.is_empty()).then_some(node)
 }
 
+/// Where the `srocket` command keeps the Euler nose-flow solutions of blunt-tipped noses between runs:
+/// `$SROCKET_CACHE_DIR` (empty: nowhere, memory only), else `$XDG_CACHE_HOME/srocket`, else
+/// `$HOME/.cache/srocket`, else nowhere (a relative `XDG_CACHE_HOME` is ignored, as the XDG
+/// base directory specification says).
+pub fn cache_dir() -> Option<std::path::PathBuf> {
+    let var = |name: &str| std::env::var_os(name);
+    match var("SROCKET_CACHE_DIR") {
+        Some(dir) if dir.is_empty() => None,
+        Some(dir) => Some(dir.into()),
+        None => var("XDG_CACHE_HOME")
+            .filter(|d| std::path::Path::new(d).is_absolute())
+            .map(|d| std::path::PathBuf::from(d).join("srocket"))
+            .or_else(|| {
+                var("HOME")
+                    .filter(|d| !d.is_empty())
+                    .map(|h| std::path::PathBuf::from(h).join(".cache/srocket"))
+            }),
+    }
+}
+
 /// The Euler nose-flow source of the command: the production tabulation, its nodes kept in
-/// `dir` when there is one (see [`crate::commands::nose_flow_cache_dir`]), else in memory.
+/// `dir` when there is one (see [`cache_dir`]), else in memory.
 pub fn euler_nose_drag(dir: Option<PathBuf>) -> Arc<EulerNoseDrag> {
     let source = EulerNoseDrag::new();
     Arc::new(match dir {

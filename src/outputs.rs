@@ -1,5 +1,6 @@
 //! Plots and MCAP logs of a run, written through the `output` crate's sinks.
 
+use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context as _, Result};
@@ -10,8 +11,7 @@ use output::{
 use rayon::prelude::*;
 
 use crate::mission::LogSelection;
-use crate::run::RunResult;
-use crate::search::{self, GridPoint, Prepared, SearchContext};
+use crate::search::{GridPoint, Optimum, Prepared, SearchContext};
 
 /// Flattens a sizing into (key, value) pairs for MCAP metadata.
 fn sizing_pairs(sized: Option<&sizing::SizedRocket>) -> Vec<(String, String)> {
@@ -52,29 +52,6 @@ fn sun_unit_ecef(ctx: &SearchContext) -> Option<nalgebra::Vector3<f64>> {
 pub fn fly_sampled(ctx: &SearchContext, prepared: &Prepared) -> Result<Flight> {
     let rate = ctx.mission.output.sample_rate_hz;
     ctx.fly(prepared, StopAt::Impact, Some(1.0 / rate))
-}
-
-/// A flight's summary as JSON.
-pub fn summary_json(flight: &Flight) -> serde_json::Value {
-    let s = &flight.summary;
-    serde_json::json!({
-        "microgravity_s": s.microgravity_s,
-        "apogee_altitude_m": s.apogee_altitude_m,
-        "apogee_time_s": s.apogee_time_s,
-        "burnout_time_s": s.burnout_time_s,
-        "burnout_altitude_m": s.burnout_altitude_m,
-        "burnout_speed_m_s": s.burnout_speed_m_s,
-        "burnout_gamma_deg": s.burnout_gamma_rad.to_degrees(),
-        "max_q_pa": s.max_q_pa,
-        "max_q_time_s": s.max_q_time_s,
-        "max_q_alpha_total_pa_deg": s.max_q_alpha_total_pa_deg,
-        "max_microgravity_drag_m_s2": s.max_microgravity_drag_m_s2,
-        "clamped_lookups": s.clamped_lookups,
-        "lookups": s.lookups,
-        "rhs_evaluations": flight.stats.rhs_evaluations,
-        "accepted_steps": flight.stats.accepted_steps,
-        "rejected_steps": flight.stats.rejected_steps,
-    })
 }
 
 /// The record the sinks are given for one flight.
@@ -156,7 +133,8 @@ pub fn write_flight(
     Ok(())
 }
 
-fn optimum_name(o: &search::Optimum) -> String {
+/// The stem of an optimum's files, e.g. `optimum_50kg_10min`.
+pub fn optimum_name(o: &Optimum) -> String {
     format!("optimum_{:.0}kg_{:.0}min", o.payload_kg, o.target_s / 60.0)
 }
 
@@ -164,13 +142,13 @@ fn optimum_name(o: &search::Optimum) -> String {
 pub fn write_all(
     ctx: &SearchContext,
     grid: &[GridPoint],
-    result: &RunResult,
+    optima: &[Optimum],
     dir: &Path,
     log: LogSelection,
 ) -> Result<()> {
     let design = &ctx.mission.design;
     // The optima: state histories and controls (Figures 12-14), drag curve, MCAP.
-    result.optima.par_iter().try_for_each(|o| -> Result<()> {
+    optima.par_iter().try_for_each(|o| -> Result<()> {
         let d = sizing::Design {
             length_m: o.length_m,
             diameter_m: o.diameter_m,
@@ -222,8 +200,7 @@ pub fn write_all(
                     mg[i * design.diameters_m.len() + j] = e.microgravity_s();
                 }
             }
-            let optima = result
-                .optima
+            let optima = optima
                 .iter()
                 .filter(|o| o.payload_kg == m)
                 .map(|o| MapOptimum {
@@ -279,6 +256,64 @@ pub fn write_all(
                     .with_context(|| format!("MCAP log of {name}"))?;
                 Ok(())
             })?;
+    }
+    Ok(())
+}
+
+/// Writes `sweep.csv`: one row per flown configuration.
+pub fn write_sweep_csv(path: &Path, grid: &[GridPoint]) -> Result<()> {
+    output::atomic::write_file(path, |w| write_sweep_rows(w, grid))
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn write_sweep_rows(w: &mut dyn Write, grid: &[GridPoint]) -> Result<()> {
+    writeln!(
+        w,
+        "length_m,diameter_m,payload_kg,slenderness,volume_m3,liftoff_mass_kg,propellant_kg,thrust_n,burn_time_s,\
+         microgravity_s,apogee_km,burnout_altitude_km,burnout_speed_m_s,max_q_pa,max_q_alpha_total_pa_deg,\
+         max_microgravity_drag_m_s2,impact_latitude_deg,impact_longitude_deg,impact_range_km,clamped_lookups,status"
+    )?;
+    for p in grid {
+        match &p.outcome {
+            Ok(e) => {
+                let s = &e.summary;
+                writeln!(
+                    w,
+                    "{},{},{},{:.4},{:.6},{:.3},{:.3},{:.2},{:.4},{:.3},{:.4},{:.4},{:.3},{:.1},{:.1},{:.4e},{:.5},{:.5},{:.3},{},ok",
+                    p.length_m,
+                    p.diameter_m,
+                    p.payload_kg,
+                    p.length_m / p.diameter_m,
+                    e.volume_m3,
+                    e.liftoff_mass_kg,
+                    e.propellant_kg,
+                    e.thrust_n,
+                    e.burn_time_s,
+                    s.microgravity_s,
+                    s.apogee_altitude_m / 1e3,
+                    s.burnout_altitude_m / 1e3,
+                    s.burnout_speed_m_s,
+                    s.max_q_pa,
+                    s.max_q_alpha_total_pa_deg,
+                    s.max_microgravity_drag_m_s2,
+                    e.impact_latitude_deg,
+                    e.impact_longitude_deg,
+                    e.impact_range_km,
+                    s.clamped_lookups
+                )?;
+            }
+            Err(reason) => {
+                writeln!(
+                    w,
+                    "{},{},{},{:.4},,,,,,,,,,,,,,,,,\"{}\"",
+                    p.length_m,
+                    p.diameter_m,
+                    p.payload_kg,
+                    p.length_m / p.diameter_m,
+                    reason.replace('"', "'")
+                )?;
+            }
+        }
     }
     Ok(())
 }

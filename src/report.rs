@@ -432,3 +432,102 @@ pub fn write_configuration(w: &mut impl Write, c: &aero::Configuration) -> io::R
     }
     Ok(())
 }
+
+/// Prints the optima like the paper's Tables 5 and 6.
+pub fn write_optima_table(
+    w: &mut impl Write,
+    file: &crate::summary::SummaryFile,
+    targets_s: &[f64],
+) -> io::Result<()> {
+    let Some(r) = &file.search else {
+        return Ok(());
+    };
+    writeln!(
+        w,
+        "srocket {}: {} (guidance {}, Isp {:.2} s)",
+        file.srocket_version,
+        file.mission,
+        file.guidance,
+        file.specific_impulse_s.unwrap_or(f64::NAN)
+    )?;
+    for &target in targets_s {
+        writeln!(w)?;
+        writeln!(
+            w,
+            "Optimal configurations, Delta T_mg >= {target:.0} s ({:.0} min)",
+            target / 60.0
+        )?;
+        writeln!(
+            w,
+            "  {:>6} {:>7} {:>7} {:>6} {:>8} {:>8} {:>8} {:>8} {:>6} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9}  active",
+            "m_U kg",
+            "l m",
+            "d m",
+            "l/d",
+            "V m^3",
+            "m0 kg",
+            "m_p kg",
+            "T kN",
+            "t_B s",
+            "h_bo km",
+            "v_bo m/s",
+            "apo km",
+            "dT_mg s",
+            "maxQ kPa",
+            "Qa Pa deg",
+        )?;
+        for o in r.optima.iter().filter(|o| o.target_s == target) {
+            let e = o;
+            let s = &o.flight.summary;
+            writeln!(
+                w,
+                "  {:>6.0} {:>7.3} {:>7.4} {:>6.2} {:>8.4} {:>8.1} {:>8.1} {:>8.2} {:>6.2} {:>8.2} {:>8.1} {:>8.1} {:>8.1} {:>8.2} {:>9.0}  {}{}",
+                o.payload_kg,
+                o.length_m,
+                o.diameter_m,
+                o.length_m / o.diameter_m,
+                e.volume_m3,
+                e.liftoff_mass_kg,
+                e.propellant_kg,
+                e.thrust_n / 1e3,
+                e.burn_time_s,
+                s.burnout_altitude_m / 1e3,
+                s.burnout_speed_m_s,
+                s.apogee_altitude_m / 1e3,
+                s.microgravity_s,
+                s.max_q_pa / 1e3,
+                s.max_q_alpha_total_pa_deg,
+                match o.active {
+                    crate::search::ActiveConstraint::SlenderBound => "l/d max",
+                    crate::search::ActiveConstraint::BulkyBound => "l/d min",
+                    crate::search::ActiveConstraint::Tangency => "tangency",
+                },
+                if o.structurally_ok {
+                    ""
+                } else {
+                    "  STRUCTURAL LIMIT EXCEEDED (Q alpha_tot)"
+                }
+            )?;
+        }
+        for n in r.unmet.iter().filter(|n| n.target_s == target) {
+            writeln!(w, "  {:>6.0}  no optimum: {}", n.payload_kg, n.reason)?;
+        }
+    }
+    if let Some(sun) = &file.sun {
+        writeln!(w)?;
+        write_sun(w, sun)?;
+    }
+    writeln!(w)?;
+    writeln!(
+        w,
+        "{} grid flights ({} could not be flown), {} flights in all; sweep {:.2} s, refinement {:.2} s, output {:.2} s, total {:.2} s",
+        r.grid_flights,
+        r.grid_failures.len(),
+        r.total_flights,
+        file.timing.sweep_s,
+        file.timing.refinement_s,
+        file.timing.output_s,
+        file.timing.total_s
+    )?;
+    Ok(())
+}

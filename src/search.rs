@@ -12,6 +12,8 @@ pub use design::{
     ActiveConstraint, Evaluation, Evaluator, GridPoint, NoOptimum, Optimum, Outcome, Tables,
 };
 
+use std::time::Instant;
+
 use crate::mission::{Mission, VehicleSpec};
 use dynamics::flight::Motor;
 
@@ -43,13 +45,11 @@ impl SearchContext {
     pub fn new(mission: Mission) -> Result<Self> {
         let coefficients = match &mission.vehicle {
             VehicleSpec::Sized(c) => *c,
-            VehicleSpec::Explicit(_) => {
-                sizing::Coefficients::paper(crate::commands::CALIBRATED_ISP_S)
-            }
+            VehicleSpec::Explicit(_) => sizing::Coefficients::paper(design::CALIBRATED_ISP_S),
         };
         let resolved = mission
             .resolve()
-            .map_err(crate::commands::BadInput::from_error)?;
+            .map_err(crate::error::BadInput::from_error)?;
         let nose_flow = Arc::new(aero::EulerNoseDrag::new());
         let aero = match resolved.imported {
             Some(table) => DesignAero::Imported(table),
@@ -141,7 +141,7 @@ impl SearchContext {
         match &self.mission.vehicle {
             VehicleSpec::Sized(_) => {
                 let (Some(l), Some(d), Some(m)) = (length_m, diameter_m, payload_kg) else {
-                    return Err(crate::commands::BadInput(anyhow::anyhow!(
+                    return Err(crate::error::BadInput(anyhow::anyhow!(
                         "the mission's vehicle is sized: give --length, --diameter and --payload"
                     ))
                     .into());
@@ -152,13 +152,13 @@ impl SearchContext {
                     payload_kg: m,
                 };
                 sizing::size(&design, self.coefficients())
-                    .map_err(crate::commands::BadInput::from_error)?;
+                    .map_err(crate::error::BadInput::from_error)?;
                 let tables = self.tables(l, d)?;
                 self.prepare_sized(&design, &tables)
             }
             VehicleSpec::Explicit(e) => {
                 if length_m.is_some() || diameter_m.is_some() || payload_kg.is_some() {
-                    return Err(crate::commands::BadInput(anyhow::anyhow!(
+                    return Err(crate::error::BadInput(anyhow::anyhow!(
                         "the mission's vehicle is explicit: --length, --diameter and --payload do not apply"
                     ))
                     .into());
@@ -199,5 +199,88 @@ impl SearchContext {
                 sample_interval_s,
             },
         )?)
+    }
+}
+
+/// What the design search of a mission found.
+#[derive(Debug)]
+pub struct SearchOutcome {
+    /// Every flown grid point, ordered by (payload, l, d).
+    pub grid: Vec<GridPoint>,
+    /// The optima, in the order of the design space's (payload, target) pairs.
+    pub optima: Vec<Optimum>,
+    /// The targets no configuration meets.
+    pub unmet: Vec<NoOptimum>,
+    /// Flights flown in all (grid and refinement).
+    pub total_flights: usize,
+    /// Wall-clock time of the sweep (with the nose-flow preparation), s.
+    pub sweep_s: f64,
+    /// Wall-clock time of the refinement, s.
+    pub refinement_s: f64,
+}
+
+/// Where the search reports its progress.
+#[allow(missing_debug_implementations)]
+pub struct Progress<'a> {
+    /// Euler nose-flow nodes solved (done, total).
+    pub nose: &'a (dyn Fn(usize, usize) + Sync),
+    /// One more (l, d) cell of the grid swept.
+    pub cell: &'a (dyn Fn() + Sync),
+}
+
+impl Progress<'_> {
+    /// No progress reports.
+    pub fn none() -> Progress<'static> {
+        Progress {
+            nose: &|_, _| {},
+            cell: &|| {},
+        }
+    }
+}
+
+/// The sweep and the refinement of the mission's design space (no output).
+pub fn search(ctx: &SearchContext, progress: &Progress<'_>) -> Result<SearchOutcome> {
+    let t0 = Instant::now();
+    prepare_nose_flow(ctx, progress.nose);
+    let evaluator = ctx.evaluator();
+    let grid = design::sweep(&evaluator, &|_| (progress.cell)());
+    let sweep_s = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let (mut optima, mut unmet) = (Vec::new(), Vec::new());
+    for outcome in design::optimise_all(&evaluator, &grid)? {
+        match outcome {
+            Outcome::Optimum(o) => optima.push(*o),
+            Outcome::Unreachable(n) => unmet.push(n),
+        }
+    }
+    Ok(SearchOutcome {
+        grid,
+        optima,
+        unmet,
+        total_flights: evaluator.flights(),
+        sweep_s,
+        refinement_s: t1.elapsed().as_secs_f64(),
+    })
+}
+
+/// Solves the Euler nose-flow nodes a sized vehicle with a blunt-tipped nose needs over the
+/// grid (the predictors would do it on first use; this reports the progress of that one-off
+/// work, about 2 s of CPU per node). Nothing to do for a pointed nose or an imported table. A
+/// failure is not fatal: the configurations that need the failed node fail in the sweep and
+/// are reported with the grid failures.
+fn prepare_nose_flow(ctx: &SearchContext, progress: &(dyn Fn(usize, usize) + Sync)) {
+    let c = ctx.coefficients();
+    if ctx.imported().is_some() || !c.nose_shape.has_blunt_tip() {
+        return;
+    }
+    let fineness: Vec<f64> = ctx
+        .problem
+        .space
+        .cells()
+        .iter()
+        .map(|&(l, d)| c.ogive_length_ratio * l / d)
+        .collect();
+    if let Err(e) = ctx.nose_flow.prepare(c.nose_shape, &fineness, progress) {
+        eprintln!("warning: {e}");
     }
 }

@@ -86,10 +86,10 @@ fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, cli_support::McapCon
         summary["srocket_version"].as_str(),
         Some(env!("CARGO_PKG_VERSION"))
     );
-    assert_eq!(summary["sizing"]["design"]["length_m"], 7.29);
-    assert_eq!(summary["sizing"]["design"]["diameter_m"], 0.3645);
-    assert_eq!(summary["sizing"]["design"]["payload_kg"], 50.0);
-    let listed: Vec<&str> = summary["events"]
+    assert_eq!(summary["flight"]["sizing"]["design"]["length_m"], 7.29);
+    assert_eq!(summary["flight"]["sizing"]["design"]["diameter_m"], 0.3645);
+    assert_eq!(summary["flight"]["sizing"]["design"]["payload_kg"], 50.0);
+    let listed: Vec<&str> = summary["flight"]["events"]
         .as_array()
         .unwrap()
         .iter()
@@ -109,7 +109,11 @@ fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, cli_support::McapCon
 
     // each event at its located time after the launch epoch (summary.json), as Unix time
     let epoch = epoch_ns();
-    for ((log_time, text), e) in c.events.iter().zip(summary["events"].as_array().unwrap()) {
+    for ((log_time, text), e) in c
+        .events
+        .iter()
+        .zip(summary["flight"]["events"].as_array().unwrap())
+    {
         let t_s = e["t_s"].as_f64().unwrap();
         let expected = epoch + (t_s * 1e9).round() as u64;
         assert_eq!(

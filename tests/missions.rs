@@ -62,7 +62,7 @@ fn shipped_missions_carry_the_papers_parameters() {
         let VehicleSpec::Sized(c) = m.vehicle else {
             panic!("{file}: sized vehicle expected")
         };
-        let paper = sizing::Coefficients::paper(srocket::commands::CALIBRATED_ISP_S);
+        let paper = sizing::Coefficients::paper(design::CALIBRATED_ISP_S);
         assert_eq!(
             c, paper,
             "{file}: the paper's coefficients with the calibrated Isp"

@@ -12,7 +12,7 @@ use std::path::Path;
 use std::sync::{Arc, Mutex, OnceLock};
 
 use srocket::mission::Mission;
-use srocket::search::{Optimum, SearchContext};
+use srocket::search::{Optimum, Progress, SearchContext};
 
 /// Table 5 (10 min) and Table 6 (15 min): (m_U kg, target s, l m, d m).
 const PAPER: [(f64, f64, f64, f64); 6] = [
@@ -44,7 +44,7 @@ fn search(mission_file: &str) -> Vec<Optimum> {
         .join(mission_file);
     let mission = Mission::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let ctx = SearchContext::new(mission).unwrap();
-    let (_, result) = srocket::run::search(&ctx, true).unwrap();
+    let result = srocket::search::search(&ctx, &Progress::none()).unwrap();
     assert!(
         result.unmet.is_empty(),
         "{mission_file}: unmet targets {:?}",

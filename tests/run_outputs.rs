@@ -82,7 +82,7 @@ fn expected_files(summary: &Value, payloads: &[f64]) -> BTreeSet<String> {
     for m in payloads {
         s.insert(format!("microgravity_map_{m:.0}kg.svg"));
     }
-    for o in summary["result"]["optima"].as_array().unwrap() {
+    for o in summary["search"]["optima"].as_array().unwrap() {
         let n = optimum_name(
             o["payload_kg"].as_f64().unwrap(),
             o["target_s"].as_f64().unwrap(),
@@ -149,17 +149,19 @@ fn check_summary(summary: &Value, file: &str, payloads: &[f64], targets: &[f64])
         summary["mission_text"].as_str() == Some(text.as_str()),
         "summary.json mission_text is not {file}"
     );
-    let r = &summary["result"];
+    assert_eq!(summary["command"], "run");
+    assert_eq!(summary["schema_version"], 1);
     assert_eq!(
-        r["srocket_version"].as_str(),
+        summary["srocket_version"].as_str(),
         Some(env!("CARGO_PKG_VERSION")),
         "srocket_version"
     );
     assert_eq!(
-        r["mission"].as_str(),
+        summary["mission"].as_str(),
         mission_table(file)["name"].as_str(),
         "mission name"
     );
+    let r = &summary["search"];
     let optima = r["optima"].as_array().unwrap();
     assert_eq!(
         optima.len(),
@@ -265,7 +267,7 @@ fn check_svgs(dir: &Path, names: &BTreeSet<String>) {
 /// Every MCAP file checked (two at a time), returning what each held.
 fn check_mcaps(dir: &Path, file: &str, summary: &Value) {
     let text = std::fs::read_to_string(mission(file)).unwrap();
-    let optima: BTreeMap<String, &Value> = summary["result"]["optima"]
+    let optima: BTreeMap<String, &Value> = summary["search"]["optima"]
         .as_array()
         .unwrap()
         .iter()
@@ -403,16 +405,16 @@ fn a_run_writes_every_output_and_a_rerun_replaces_them_as_a_whole() {
     run_into(tmp.path(), second, &again).expect_code(0, "re-run with malindi_constant.toml");
     let summary2 = read_summary(&again);
     assert_eq!(
-        summary2["result"]["mission"].as_str(),
+        summary2["mission"].as_str(),
         mission_table(second)["name"].as_str(),
         "summary.json after the re-run names the second mission"
     );
     assert!(
-        summary2["result"]["mission_file"]
+        summary2["mission_file"]
             .as_str()
             .is_some_and(|f| f.ends_with(second)),
         "mission_file after the re-run: {}",
-        summary2["result"]["mission_file"]
+        summary2["mission_file"]
     );
     check_summary(&summary2, second, &payloads2, &targets2);
     let names2 = expected_files(&summary2, &payloads2);

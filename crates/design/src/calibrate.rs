@@ -3,6 +3,12 @@
 
 use crate::{DesignError, DesignProblem, Evaluator};
 
+/// The specific impulse the shipped missions use, s: the value at which the (50 kg, 10 min)
+/// near-radial optimum of the paper's Table 5 has l = 7.29 m (found by [`calibrate_isp`],
+/// READING.md item 5). `srocket size` without a mission, and explicit vehicles (which need
+/// the sizing coefficients only for table defaults), use it too.
+pub const CALIBRATED_ISP_S: f64 = 248.312;
+
 /// The bracket searched for the specific impulse, s.
 pub const ISP_BRACKET_S: (f64, f64) = (150.0, 600.0);
 

@@ -41,7 +41,7 @@
 //! };
 //! let problem = DesignProblem {
 //!     scenario,
-//!     coefficients: sizing::Coefficients::paper(248.312),
+//!     coefficients: sizing::Coefficients::paper(design::CALIBRATED_ISP_S),
 //!     space,
 //!     aero: AeroSource::Predicted {
 //!         axes: aero::TableAxes::paper_default(),
@@ -63,7 +63,7 @@ mod optimise;
 mod problem;
 mod sweep;
 
-pub use calibrate::{ISP_BRACKET_S, calibrate_isp};
+pub use calibrate::{CALIBRATED_ISP_S, ISP_BRACKET_S, calibrate_isp};
 pub use evaluate::{Evaluation, Evaluator, Prepared, Tables};
 pub use optimise::{ActiveConstraint, NoOptimum, Optimum, Outcome, optimise, optimise_all};
 pub use problem::{AeroSource, DesignProblem, DesignSpace, Scenario};

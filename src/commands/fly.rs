@@ -1,0 +1,89 @@
+//! `srocket fly`: one vehicle flown, with its plots, MCAP log, CSV and summary.
+
+use std::io::Write;
+
+use anyhow::{Context, Result};
+use dynamics::flight::StopAt;
+
+use super::{load_mission, nose_flow};
+use crate::cli::FlyArgs;
+use crate::summary::{FlightJson, SummaryFile, Timing};
+
+/// `srocket fly`.
+pub(super) fn fly(args: &FlyArgs) -> Result<()> {
+    let mut mission = load_mission(&args.mission)?;
+    if let Some(g) = args.guidance {
+        mission.guidance = g.spec(&mission.guidance);
+    }
+    let started = std::time::Instant::now();
+    let ctx = crate::search::SearchContext::new(mission)?.with_nose_flow(nose_flow());
+    let prepared = ctx.prepare_cli(args.length, args.diameter, args.payload)?;
+    let stop = if args.microgravity_end {
+        StopAt::MicrogravityEnd
+    } else {
+        StopAt::Impact
+    };
+    let name = match &prepared.sized {
+        Some(s) => format!(
+            "fly_l{:.3}_d{:.4}_{:.0}kg",
+            s.design.length_m, s.design.diameter_m, s.design.payload_kg
+        ),
+        None => format!("fly_{}", crate::mission::slug(&ctx.mission.name)),
+    };
+    let dir = args.output.clone().unwrap_or_else(|| {
+        // Beside the run's directory, which a re-run replaces as a whole.
+        let mut d = ctx.mission.output.directory.clone().into_os_string();
+        d.push("-fly");
+        std::path::PathBuf::from(d).join(&name)
+    });
+    // The directory is checked and locked before the flight, so a refusal costs nothing.
+    let staging =
+        crate::staging::Staging::begin(&dir, &format!("srocket fly {}", args.mission.display()))?;
+    let rate = ctx.mission.output.sample_rate_hz;
+    let t_flight = std::time::Instant::now();
+    let flight = ctx.fly(&prepared, stop, Some(1.0 / rate))?;
+    let flight_s = t_flight.elapsed().as_secs_f64();
+    let t_out = std::time::Instant::now();
+    crate::outputs::write_flight(&ctx, &prepared, &flight, &name, staging.dir(), true)?;
+    output::FlightSink::write(
+        &mut output::CsvSink::to_file(staging.dir().join(format!("{name}.csv"))),
+        &crate::outputs::record_for(&ctx, &prepared, &flight, &name, &[]),
+    )
+    .context("CSV of the samples")?;
+    let law = &ctx.problem.scenario.guidance;
+    let timing = Timing {
+        flight_s,
+        output_s: t_out.elapsed().as_secs_f64(),
+        total_s: started.elapsed().as_secs_f64(),
+        ..Timing::default()
+    };
+    let mut file = SummaryFile::new("fly", &ctx, timing);
+    file.flight = Some(FlightJson::of_flight(
+        &ctx,
+        &name,
+        prepared.sized.as_ref(),
+        &flight,
+    ));
+    output::atomic::write_bytes(
+        staging.dir().join("summary.json"),
+        file.to_json()?.as_bytes(),
+    )?;
+    let dir = staging.commit()?;
+    let mut out = std::io::stdout().lock();
+    if let Some(sized) = &prepared.sized {
+        crate::report::write_sizing(&mut out, sized)?;
+    }
+    writeln!(out, "Guidance: {}", ctx.mission.guidance.name())?;
+    if let Some(r) = law.sun_pointing_report() {
+        crate::report::write_sun(&mut out, r)?;
+    }
+    crate::report::write_flight(&mut out, &flight)?;
+    writeln!(
+        out,
+        "{} samples at {rate} Hz; results in {} ({:.2} s)",
+        flight.samples.len(),
+        dir.display(),
+        started.elapsed().as_secs_f64()
+    )?;
+    Ok(())
+}

@@ -35,10 +35,20 @@ pub fn is_bad_input(err: &anyhow::Error) -> bool {
     })
 }
 
+/// True when the command stopped because its standard output was closed (`srocket check
+/// missions/*.toml | head -1`): not a failure, and nothing to say, as for other Unix tools.
+pub fn is_closed_output(err: &anyhow::Error) -> bool {
+    err.chain().any(|e| {
+        e.downcast_ref::<std::io::Error>()
+            .is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 /// The exit code of a command's result.
 pub fn exit_code(result: &anyhow::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(err) if is_closed_output(err) => ExitCode::SUCCESS,
         Err(err) if is_bad_input(err) => ExitCode::from(2),
         Err(_) => ExitCode::from(1),
     }

@@ -547,3 +547,36 @@ fn nose_flow_solutions_persist_between_runs() {
         );
     }
 }
+
+/// `srocket check missions/*.toml | head -1`: the reader goes away after one line. srocket must
+/// stop quietly with exit 0, as other Unix tools do (on 75d3460 `println!` panicked, exit 101).
+#[test]
+fn a_closed_stdout_ends_the_command_quietly() {
+    use std::process::{Command, Stdio};
+    let tmp = tempfile::tempdir().unwrap();
+    let radial = mission("malindi_radial.toml");
+    // enough lines that most are written after the pipe is closed
+    let args: Vec<&std::path::Path> = std::iter::repeat_n(radial.as_path(), 400).collect();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_srocket"))
+        .current_dir(tmp.path())
+        .env("SROCKET_CACHE_DIR", "")
+        .arg("check")
+        .args(&args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        // read one line, then close the pipe (what `head -1` does)
+        use std::io::BufRead as _;
+        let mut first = String::new();
+        std::io::BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        assert!(first.contains(": ok"), "first line: {first}");
+    }
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "stderr:\n{stderr}");
+    assert!(stderr.is_empty(), "nothing said on stderr, got:\n{stderr}");
+}

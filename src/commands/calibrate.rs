@@ -1,5 +1,7 @@
 //! `srocket calibrate`: the specific impulse that puts an optimum at a given length.
 
+use std::io::Write as _;
+
 use anyhow::{Context, Result};
 
 use super::load_mission;
@@ -28,13 +30,14 @@ pub(super) fn calibrate(args: &CalibrateArgs) -> Result<()> {
         },
     )?;
     let mission = &ctx.mission;
-    println!(
+    writeln!(
+        std::io::stdout().lock(),
         "Isp = {isp:.3} s puts the ({} kg, {} s) optimum at l = {} m on l/d = {} ({})",
         args.payload,
         args.target,
         args.length,
         mission.design.slenderness_max,
         mission.guidance.name()
-    );
+    )?;
     Ok(())
 }

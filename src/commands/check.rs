@@ -1,5 +1,7 @@
 //! `srocket check`: every mission loaded and the files it names read, all problems reported.
 
+use std::io::Write as _;
+
 use anyhow::Result;
 
 use crate::cli::CheckArgs;
@@ -9,18 +11,20 @@ use crate::mission::{LoadError, Mission};
 /// `srocket check`: loads each mission and reads the files it names.
 pub(super) fn check(args: &CheckArgs) -> Result<()> {
     let mut failed = 0;
+    let mut out = std::io::stdout().lock();
     for path in &args.missions {
         let checked = Mission::load(path).and_then(|m| match m.resolve() {
             Ok(_) => Ok(m),
             Err(e) => Err(LoadError::Invalid(e)),
         });
         match checked {
-            Ok(m) => println!(
+            Ok(m) => writeln!(
+                out,
                 "{}: ok ({}, guidance {})",
                 path.display(),
                 m.name,
                 m.guidance.name()
-            ),
+            )?,
             Err(e) => {
                 failed += 1;
                 eprint!("{e}");

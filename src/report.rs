@@ -2,6 +2,8 @@
 
 use std::io::{self, Write};
 
+use crate::summary::ImpactJson;
+
 /// Writes every derived quantity of a sized rocket as a table with units.
 pub fn write_sizing(w: &mut impl Write, r: &sizing::SizedRocket) -> io::Result<()> {
     let g = &r.geometry;
@@ -194,8 +196,15 @@ pub fn write_sizing(w: &mut impl Write, r: &sizing::SizedRocket) -> io::Result<(
 }
 
 /// Writes a flight's events and headline numbers.
-pub fn write_flight(w: &mut impl Write, flight: &dynamics::flight::Flight) -> io::Result<()> {
+pub fn write_flight(
+    w: &mut impl Write,
+    flight: &dynamics::flight::Flight,
+    impact: Option<&ImpactJson>,
+    q_alpha_limit_pa_deg: f64,
+) -> io::Result<()> {
+    use dynamics::flight::EventKind;
     let s = &flight.summary;
+    let happened = |k: EventKind| flight.events.iter().any(|e| e.kind == k);
     writeln!(w, "Events")?;
     writeln!(
         w,
@@ -222,12 +231,21 @@ pub fn write_flight(w: &mut impl Write, flight: &dynamics::flight::Flight) -> io
         "  microgravity time (> 100 km, engine off) {:>10.2} s",
         s.microgravity_s
     )?;
-    writeln!(
-        w,
-        "  apogee                                   {:>10.2} km at {:.1} s",
-        s.apogee_altitude_m / 1e3,
-        s.apogee_time_s
-    )?;
+    if happened(EventKind::Apogee) {
+        writeln!(
+            w,
+            "  apogee                                   {:>10.2} km at {:.1} s",
+            s.apogee_altitude_m / 1e3,
+            s.apogee_time_s
+        )?;
+    } else {
+        writeln!(
+            w,
+            "  apogee                                   none (highest {:.2} km at {:.1} s)",
+            s.apogee_altitude_m / 1e3,
+            s.apogee_time_s
+        )?;
+    }
     writeln!(
         w,
         "  burnout                                  {:>10.2} km, {:.1} m/s, gamma {:.2} deg at {:.2} s",
@@ -236,17 +254,46 @@ pub fn write_flight(w: &mut impl Write, flight: &dynamics::flight::Flight) -> io
         s.burnout_gamma_rad.to_degrees(),
         s.burnout_time_s
     )?;
+    if happened(EventKind::MaxDynamicPressure) {
+        writeln!(
+            w,
+            "  max Q (ascent)                           {:>10.2} kPa at {:.2} s",
+            s.max_q_pa / 1e3,
+            s.max_q_time_s
+        )?;
+    } else {
+        writeln!(w, "  max Q (ascent)                           none")?;
+    }
+    match (s.max_q_descent_pa, s.max_q_descent_time_s) {
+        (Some(q), Some(t)) => writeln!(
+            w,
+            "  max Q (descent, ballistic re-entry)      {:>10.2} kPa at {:.2} s",
+            q / 1e3,
+            t
+        )?,
+        _ => writeln!(w, "  max Q (descent, ballistic re-entry)      none")?,
+    }
     writeln!(
         w,
-        "  max dynamic pressure                     {:>10.2} kPa at {:.2} s",
-        s.max_q_pa / 1e3,
-        s.max_q_time_s
+        "  max Q alpha_tot (ascent)                 {:>10.0} Pa deg (limit {:.0} Pa deg)",
+        s.max_q_alpha_total_pa_deg, q_alpha_limit_pa_deg
     )?;
-    writeln!(
-        w,
-        "  max Q alpha_tot                          {:>10.0} Pa deg (limit 150000)",
-        s.max_q_alpha_total_pa_deg
-    )?;
+    match impact {
+        Some(i) => writeln!(
+            w,
+            "  impact                                   {:>10.4} deg N, {:.4} deg E at {}: {:.1} km from the launch site, bearing {:.1} deg",
+            i.latitude_deg,
+            i.longitude_deg,
+            i.time_s.map_or("?".to_string(), |t| format!("{t:.1} s")),
+            i.range_km,
+            i.bearing_deg
+        )?,
+        None => writeln!(
+            w,
+            "  impact                                   none (the flight stopped at {:.1} s)",
+            s.end_time_s
+        )?,
+    }
     writeln!(
         w,
         "  max drag in microgravity (diagnostic)    {:>10.3e} m/s^2",

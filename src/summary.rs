@@ -110,6 +110,11 @@ pub struct FlightSummaryJson {
     pub max_q_alpha_total_pa_deg: f64,
     /// Its time, s.
     pub max_q_alpha_total_time_s: f64,
+    /// Maximum dynamic pressure of the descent in the atmosphere, Pa (null: the flight ended
+    /// before).
+    pub max_q_descent_pa: Option<f64>,
+    /// Its time, s.
+    pub max_q_descent_time_s: Option<f64>,
     /// Largest drag deceleration in the microgravity window (diagnostic), m/s^2.
     pub max_microgravity_drag_m_s2: f64,
     /// Aerodynamic look-ups clamped to a table edge.
@@ -134,6 +139,8 @@ impl From<&Summary> for FlightSummaryJson {
             max_q_time_s: s.max_q_time_s,
             max_q_alpha_total_pa_deg: s.max_q_alpha_total_pa_deg,
             max_q_alpha_total_time_s: s.max_q_alpha_total_time_s,
+            max_q_descent_pa: s.max_q_descent_pa,
+            max_q_descent_time_s: s.max_q_descent_time_s,
             max_microgravity_drag_m_s2: s.max_microgravity_drag_m_s2,
             clamped_lookups: s.clamped_lookups,
             lookups: s.lookups,
@@ -153,6 +160,27 @@ pub struct ImpactJson {
     pub longitude_deg: f64,
     /// Great-circle range from the launch site, km.
     pub range_km: f64,
+    /// Initial great-circle bearing from the launch site, deg clockwise from north (0..360).
+    pub bearing_deg: f64,
+}
+
+impl ImpactJson {
+    /// The impact at (`lat_rad`, `lon_rad`), its range and bearing from `ctx`'s launch site.
+    pub fn at(ctx: &SearchContext, time_s: Option<f64>, lat_rad: f64, lon_rad: f64) -> Self {
+        let l = &ctx.mission.launch;
+        let (range_m, bearing_rad) = ctx
+            .problem
+            .scenario
+            .earth
+            .surface_range_bearing((l.latitude_rad, l.longitude_rad), (lat_rad, lon_rad));
+        Self {
+            time_s,
+            latitude_deg: lat_rad.to_degrees(),
+            longitude_deg: lon_rad.to_degrees(),
+            range_km: range_m / 1e3,
+            bearing_deg: bearing_rad.to_degrees(),
+        }
+    }
 }
 
 /// One located event.
@@ -214,12 +242,7 @@ impl FlightJson {
             .find(|e| e.kind == EventKind::Impact)
             .map(|e| {
                 let s = &e.sample;
-                ImpactJson {
-                    time_s: Some(s.t_s),
-                    latitude_deg: s.latitude_rad.to_degrees(),
-                    longitude_deg: s.longitude_rad.to_degrees(),
-                    range_km: great_circle_km(ctx, s.latitude_rad, s.longitude_rad),
-                }
+                ImpactJson::at(ctx, Some(s.t_s), s.latitude_rad, s.longitude_rad)
             });
         Self {
             name: name.to_string(),
@@ -237,6 +260,7 @@ impl FlightJson {
             latitude_deg: e.impact_latitude_deg,
             longitude_deg: e.impact_longitude_deg,
             range_km: e.impact_range_km,
+            bearing_deg: e.impact_bearing_deg,
         });
         Self {
             name,
@@ -246,14 +270,6 @@ impl FlightJson {
             events: Vec::new(),
         }
     }
-}
-
-/// Great-circle distance on the Earth's sphere from the launch site, km.
-fn great_circle_km(ctx: &SearchContext, lat_rad: f64, lon_rad: f64) -> f64 {
-    let l = &ctx.mission.launch;
-    let c = l.latitude_rad.sin() * lat_rad.sin()
-        + l.latitude_rad.cos() * lat_rad.cos() * (lon_rad - l.longitude_rad).cos();
-    ctx.problem.scenario.earth.radius_m * c.clamp(-1.0, 1.0).acos() / 1e3
 }
 
 /// A refined optimum.

@@ -14,7 +14,7 @@ use serde_json::Value;
 /// The events of a flight to impact, in order (dynamics::flight::EventKind::label).
 const EVENTS: [&str; 7] = [
     "liftoff",
-    "max dynamic pressure",
+    "max Q (ascent)",
     "burnout",
     "100 km up",
     "apogee",

@@ -43,6 +43,7 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
     let t_flight = std::time::Instant::now();
     let flight = ctx.fly(&prepared, stop, Some(1.0 / rate))?;
     let flight_s = t_flight.elapsed().as_secs_f64();
+    refuse_grounded(&ctx, &prepared, &flight)?;
     let t_out = std::time::Instant::now();
     crate::outputs::write_flight(&ctx, &prepared, &flight, &name, staging.dir(), true)?;
     output::FlightSink::write(
@@ -77,7 +78,13 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
     if let Some(r) = law.sun_pointing_report() {
         crate::report::write_sun(&mut out, r)?;
     }
-    crate::report::write_flight(&mut out, &flight)?;
+    let impact = file.flight.as_ref().and_then(|f| f.impact.as_ref());
+    crate::report::write_flight(
+        &mut out,
+        &flight,
+        impact,
+        ctx.problem.space.max_q_alpha_total_pa_deg,
+    )?;
     writeln!(
         out,
         "{} samples at {rate} Hz; results in {} ({:.2} s)",
@@ -86,4 +93,35 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
         started.elapsed().as_secs_f64()
     )?;
     Ok(())
+}
+
+/// A vehicle that comes down before its motor burns out never flew the mission: a thrust curve
+/// in the wrong units, a liftoff thrust below the weight, an elevation typed in radians. The
+/// flight is refused (bad input, nothing written) with the numbers that say which.
+fn refuse_grounded(
+    ctx: &crate::search::SearchContext,
+    prepared: &crate::search::Prepared,
+    flight: &dynamics::flight::Flight,
+) -> Result<()> {
+    let Some(impact) = flight
+        .events
+        .iter()
+        .find(|e| e.kind == dynamics::flight::EventKind::Impact)
+    else {
+        return Ok(());
+    };
+    let v = &prepared.vehicle;
+    let t_b = v.motor.burn_time_s();
+    if impact.sample.t_s >= t_b {
+        return Ok(());
+    }
+    let (thrust_n, _) = v.motor.thrust_and_mass_flow(0.0);
+    let weight_n = v.liftoff_mass_kg * dynamics::earth::STANDARD_GRAVITY_M_S2;
+    let highest_m = flight.summary.apogee_altitude_m;
+    Err(crate::error::bad(anyhow::anyhow!(
+        "the vehicle hit the ground at t = {:.2} s, before its burnout at {t_b:.2} s (highest point {highest_m:.0} m): it cannot fly this mission. Liftoff thrust/weight is {:.3} (thrust {thrust_n:.1} N, weight {weight_n:.1} N) and the launch elevation {:.2} deg; check the thrust curve's units (N), the masses (kg) and `launch.elevation_deg` (degrees)",
+        impact.sample.t_s,
+        thrust_n / weight_n,
+        ctx.mission.launch.elevation_rad.to_degrees()
+    )))
 }

@@ -55,6 +55,8 @@ pub struct Evaluation {
     pub impact_longitude_deg: f64,
     /// Ground range from the launch site to impact, km.
     pub impact_range_km: f64,
+    /// Initial bearing from the launch site to impact, deg clockwise from north.
+    pub impact_bearing_deg: f64,
 }
 
 impl Evaluation {
@@ -221,21 +223,21 @@ impl<'p> Evaluator<'p> {
             .find(|e| e.kind == EventKind::Impact)
             .map(|e| e.sample);
         let scenario = &self.problem.scenario;
-        let (lat, lon, range) = match impact {
+        let (lat, lon, range, bearing) = match impact {
             Some(s) => {
                 let l = &scenario.launch;
-                // Great-circle range on the sphere.
-                let c = l.latitude_rad.sin() * s.latitude_rad.sin()
-                    + l.latitude_rad.cos()
-                        * s.latitude_rad.cos()
-                        * (s.longitude_rad - l.longitude_rad).cos();
+                let (range_m, bearing_rad) = scenario.earth.surface_range_bearing(
+                    (l.latitude_rad, l.longitude_rad),
+                    (s.latitude_rad, s.longitude_rad),
+                );
                 (
                     s.latitude_rad.to_degrees(),
                     s.longitude_rad.to_degrees(),
-                    scenario.earth.radius_m * c.clamp(-1.0, 1.0).acos() / 1e3,
+                    range_m / 1e3,
+                    bearing_rad.to_degrees(),
                 )
             }
-            None => (f64::NAN, f64::NAN, f64::NAN),
+            None => (f64::NAN, f64::NAN, f64::NAN, f64::NAN),
         };
         Evaluation {
             length_m: design.length_m,
@@ -250,6 +252,7 @@ impl<'p> Evaluator<'p> {
             impact_latitude_deg: lat,
             impact_longitude_deg: lon,
             impact_range_km: range,
+            impact_bearing_deg: bearing,
         }
     }
 

@@ -92,4 +92,18 @@ impl Earth {
     pub fn omega_vector(&self) -> Vector3<f64> {
         Vector3::new(0.0, 0.0, self.omega_rad_s)
     }
+
+    /// Great-circle distance (m) and initial bearing (rad clockwise from north, in [0, 2 pi))
+    /// on the surface from `from` to `to`, each (latitude, longitude) in rad: the spherical law
+    /// of cosines and the forward-azimuth formula (e.g. Snyder, "Map Projections: A Working
+    /// Manual", USGS PP 1395, eq. 5-3a and 5-4b).
+    pub fn surface_range_bearing(&self, from: (f64, f64), to: (f64, f64)) -> (f64, f64) {
+        let ((p1, l1), (p2, l2)) = (from, to);
+        let dl = l2 - l1;
+        let c = p1.sin() * p2.sin() + p1.cos() * p2.cos() * dl.cos();
+        let range_m = self.radius_m * c.clamp(-1.0, 1.0).acos();
+        let y = dl.sin() * p2.cos();
+        let x = p1.cos() * p2.sin() - p1.sin() * p2.cos() * dl.cos();
+        (range_m, y.atan2(x).rem_euclid(std::f64::consts::TAU))
+    }
 }

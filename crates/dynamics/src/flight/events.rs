@@ -37,7 +37,7 @@ impl EventKind {
     pub fn label(self) -> &'static str {
         match self {
             EventKind::Liftoff => "liftoff",
-            EventKind::MaxDynamicPressure => "max dynamic pressure",
+            EventKind::MaxDynamicPressure => "max Q (ascent)",
             EventKind::Burnout => "burnout",
             EventKind::MicrogravityStart => "100 km up",
             EventKind::Apogee => "apogee",

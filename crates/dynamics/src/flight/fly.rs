@@ -123,6 +123,9 @@ struct Flyer<'c, 'a, L> {
     microgravity: MicrogravityLog,
     max_q: PeakTracker<Segment>,
     max_qa: PeakTracker<Segment>,
+    /// Max Q of the descent (reported apart: the ballistic re-entry is no structural case of the
+    /// ascent, and without it the ascent's maximum would hide it).
+    max_q_descent: PeakTracker<Segment>,
     max_drag_mg: f64,
 }
 
@@ -180,6 +183,7 @@ impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
             microgravity: MicrogravityLog::new(above_mg),
             max_q: PeakTracker::default(),
             max_qa: PeakTracker::default(),
+            max_q_descent: PeakTracker::default(),
             max_drag_mg: 0.0,
         }
     }
@@ -220,8 +224,12 @@ impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
         let mg_alt = model.microgravity_altitude_m;
         let sample_interval_s = self.recording.sample_interval_s;
         let (samples, next_sample) = (&mut self.samples, &mut self.next_sample);
-        let (max_q, max_qa, max_drag_mg) =
-            (&mut self.max_q, &mut self.max_qa, &mut self.max_drag_mg);
+        let (max_q, max_qa, max_q_descent, max_drag_mg) = (
+            &mut self.max_q,
+            &mut self.max_qa,
+            &mut self.max_q_descent,
+            &mut self.max_drag_mg,
+        );
         let mut observer = |d: &DenseOutput<STATE_DIM>| {
             if let Some(dt) = sample_interval_s {
                 loop {
@@ -240,6 +248,8 @@ impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
             if seg.aero_on && !seg.descent {
                 max_q.step(&|_, y| ctx.dynamic_pressure_pa(y), seg, d);
                 max_qa.step(&|t, y| ctx.q_alpha_total(seg, t, y), seg, d);
+            } else if seg.aero_on {
+                max_q_descent.step(&|_, y| ctx.dynamic_pressure_pa(y), seg, d);
             }
             if seg.phase == Phase::Coast {
                 let y_end = d.eval(d.t_end());
@@ -261,6 +271,8 @@ impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
         if seg.aero_on && !seg.descent {
             self.max_q.finish(seg);
             self.max_qa.finish(seg);
+        } else if seg.aero_on {
+            self.max_q_descent.finish(seg);
         }
         self.stats.rhs_evaluations += outcome.stats.rhs_evaluations;
         self.stats.accepted_steps += outcome.stats.accepted_steps;
@@ -386,6 +398,7 @@ impl<'c, 'a, L: Layout> Flyer<'c, 'a, L> {
             microgravity: &self.microgravity,
             max_q: extremum(self.max_q.best()),
             max_q_alpha_total: extremum(self.max_qa.best()),
+            max_q_descent: extremum(self.max_q_descent.best()),
             max_microgravity_drag_m_s2: self.max_drag_mg,
             clamped_lookups: ctx.clamped.get(),
             lookups: ctx.lookups.get(),

@@ -31,6 +31,12 @@ pub struct Summary {
     pub max_q_alpha_total_pa_deg: f64,
     /// Time of the maximum of Q alpha_tot, s.
     pub max_q_alpha_total_time_s: f64,
+    /// Maximum dynamic pressure of the descent with the aerodynamics on (the ogive falling back
+    /// into the atmosphere), Pa; `None` when the flight ended before it (a sweep flight stops at
+    /// the microgravity down-crossing).
+    pub max_q_descent_pa: Option<f64>,
+    /// Time of the descent's maximum dynamic pressure, s.
+    pub max_q_descent_time_s: Option<f64>,
     /// Largest drag deceleration during the microgravity window (diagnostic), m/s^2.
     pub max_microgravity_drag_m_s2: f64,
     /// Number of aerodynamic table look-ups that were clamped to the table's edges.
@@ -107,6 +113,7 @@ pub(super) struct Trace<'a> {
     pub(super) microgravity: &'a MicrogravityLog,
     pub(super) max_q: Option<Extremum>,
     pub(super) max_q_alpha_total: Option<Extremum>,
+    pub(super) max_q_descent: Option<Extremum>,
     pub(super) max_microgravity_drag_m_s2: f64,
     pub(super) clamped_lookups: u64,
     pub(super) lookups: u64,
@@ -144,6 +151,8 @@ impl Summary {
             max_q_time_s: max_q.map_or(0.0, |p| p.t_s),
             max_q_alpha_total_pa_deg: max_qa.map_or(0.0, |p| p.value),
             max_q_alpha_total_time_s: max_qa.map_or(0.0, |p| p.t_s),
+            max_q_descent_pa: trace.max_q_descent.map(|p| p.value),
+            max_q_descent_time_s: trace.max_q_descent.map(|p| p.t_s),
             max_microgravity_drag_m_s2: trace.max_microgravity_drag_m_s2,
             clamped_lookups: trace.clamped_lookups,
             lookups: trace.lookups,

@@ -1,0 +1,150 @@
+//! A newcomer's first flights (issue 18): where the rocket lands, which max Q is which, and the
+//! impossible flights that must be refused instead of printed as numbers.
+//!
+//! The vehicle is `missions/demo_explicit.toml` with a tangent-ogive nose (no Euler solve, so
+//! each flight takes a fraction of a second) in a temporary directory, its motor copied beside
+//! it, scaled where a test needs a motor written in the wrong units.
+
+mod cli_support;
+
+use std::path::{Path, PathBuf};
+
+use cli_support::{Ran, mission, srocket};
+use serde_json::Value;
+
+/// The demo mission in `dir` with `edit` applied to its text and the motor's thrust column
+/// multiplied by `thrust_scale`; returns the mission path.
+fn demo(dir: &Path, thrust_scale: f64, edit: &dyn Fn(String) -> String) -> PathBuf {
+    let text = std::fs::read_to_string(mission("demo_explicit.toml")).unwrap();
+    let ogive = text.replace(
+        r#"nose = { shape = "haack", c = 0.0, length_m = 0.8 }"#,
+        r#"nose = { shape = "tangent_ogive", length_m = 0.8 }"#,
+    );
+    assert_ne!(ogive, text, "the demo mission's nose line moved");
+    let eng = std::fs::read_to_string(mission("motors/srocket_demo_m.eng")).unwrap();
+    let mut scaled = String::new();
+    for line in eng.lines() {
+        let cols: Vec<&str> = line.split_whitespace().collect();
+        match cols.as_slice() {
+            [t, f] if !line.starts_with(';') => {
+                let f: f64 = f.parse().unwrap();
+                scaled.push_str(&format!("{t} {}\n", f * thrust_scale));
+            }
+            _ => {
+                scaled.push_str(line);
+                scaled.push('\n');
+            }
+        }
+    }
+    std::fs::create_dir_all(dir.join("motors")).unwrap();
+    std::fs::write(dir.join("motors/srocket_demo_m.eng"), scaled).unwrap();
+    let path = dir.join("mission.toml");
+    std::fs::write(&path, edit(ogive)).unwrap();
+    path
+}
+
+fn fly(dir: &Path, mission: &Path) -> (Ran, PathBuf) {
+    let out = dir.join("out");
+    let ran = srocket(
+        dir,
+        &[
+            "fly".as_ref(),
+            mission.as_os_str(),
+            "--output".as_ref(),
+            out.as_os_str(),
+        ],
+    );
+    (ran, out)
+}
+
+#[test]
+fn fly_says_where_the_rocket_lands_and_which_max_q_is_which() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| t);
+    let (ran, out) = fly(tmp.path(), &file);
+    ran.expect_code(0, "srocket fly demo");
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let f = &summary["flight"];
+    let impact = &f["impact"];
+    let bearing = impact["bearing_deg"].as_f64().unwrap();
+    let range = impact["range_km"].as_f64().unwrap();
+    // launched at azimuth 90 deg (east), 85 deg elevation, no wind: it lands east of the pad
+    // (the Earth's rotation and the Coriolis drift move it a little off the azimuth)
+    assert!(
+        (60.0..120.0).contains(&bearing),
+        "impact bearing {bearing} deg, launched towards 90 deg"
+    );
+    assert!(range > 0.0, "impact range {range} km");
+    let s = &f["summary"];
+    let (q_up, q_down) = (
+        s["max_q_pa"].as_f64().unwrap(),
+        s["max_q_descent_pa"].as_f64().unwrap(),
+    );
+    let (t_up, t_down, t_apogee) = (
+        s["max_q_time_s"].as_f64().unwrap(),
+        s["max_q_descent_time_s"].as_f64().unwrap(),
+        s["apogee_time_s"].as_f64().unwrap(),
+    );
+    assert!(
+        t_up < t_apogee && t_down > t_apogee,
+        "max Q of the ascent at {t_up} s, of the descent at {t_down} s, apogee at {t_apogee} s"
+    );
+    assert!(
+        q_up > 0.0 && q_down > 0.0,
+        "max Q {q_up} Pa up, {q_down} Pa down"
+    );
+    // the printed report names both and the landing point with the same numbers
+    let o = &ran.stdout;
+    for line in [
+        format!("{:.2} kPa at {t_up:.2} s", q_up / 1e3),
+        format!("{:.2} kPa at {t_down:.2} s", q_down / 1e3),
+        format!("{range:.1} km from the launch site, bearing {bearing:.1} deg"),
+    ] {
+        assert!(o.contains(&line), "stdout lacks `{line}`:\n{o}");
+    }
+    assert!(
+        o.contains("max Q (ascent)") && o.contains("max Q (descent"),
+        "{o}"
+    );
+    assert!(
+        o.contains("Pa deg (limit 150000 Pa deg)"),
+        "the limit has its unit:\n{o}"
+    );
+}
+
+/// A `.eng` file written in kN (every thrust 1000 times too small): on 75d3460 `fly` printed
+/// "impact 4.14 s", "burnout ... at 20.50 s" (after the impact) and exited 0.
+#[test]
+fn a_motor_in_the_wrong_units_is_refused_with_its_thrust_to_weight() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1e-3, &|t| t);
+    let (ran, out) = fly(tmp.path(), &file);
+    ran.expect_code(2, "srocket fly with a motor in kN");
+    let e = &ran.stderr;
+    assert!(
+        e.contains("before its burnout") && e.contains("thrust/weight is 0.0"),
+        "{e}"
+    );
+    assert!(!out.exists(), "nothing written for a refused flight");
+}
+
+/// `elevation_deg = 1.466` (85 deg typed in radians): on 75d3460 the flight hit the ground at
+/// 0.57 s and `fly` exited 0.
+#[test]
+fn an_elevation_typed_in_radians_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| {
+        let e = t.replace("elevation_deg = 85.0", "elevation_deg = 1.466");
+        assert_ne!(e, t, "the demo mission's elevation line moved");
+        e
+    });
+    let (ran, out) = fly(tmp.path(), &file);
+    ran.expect_code(2, "srocket fly at 1.466 deg elevation");
+    assert!(
+        ran.stderr.contains("launch elevation 1.47 deg") && ran.stderr.contains("degrees"),
+        "{}",
+        ran.stderr
+    );
+    assert!(!out.exists(), "nothing written for a refused flight");
+}

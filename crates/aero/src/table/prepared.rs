@@ -1,0 +1,110 @@
+//! The axes prepared for the look-up: knots in the interpolation coordinate, mirrored about 0
+//! for the angles, with the data offsets, and the precomputed derivatives along beta.
+
+use super::pchip::{self, Stencil};
+
+/// One axis prepared for the look-up.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Axis {
+    /// Knots in the interpolation coordinate (log10 for Reynolds), mirrored about 0 for the
+    /// angles: `[-a_{n-1}, ..., -a_1, 0, a_1, ..., a_{n-1}]`.
+    pub(super) knots: Vec<f64>,
+    /// For every knot: offset of its data in the interleaved table (real index times stride).
+    pub(super) offset: Vec<usize>,
+    /// For every knot: true for a mirrored (ghost) knot.
+    pub(super) ghost: Vec<bool>,
+    /// Clamp range in the interpolation coordinate.
+    lo: f64,
+    pub(super) hi: f64,
+    /// Coordinates off a length-one axis are not flagged (Reynolds).
+    exempt_single: bool,
+}
+
+impl Axis {
+    pub(super) fn new(
+        values: &[f64],
+        stride: usize,
+        mirrored: bool,
+        log: bool,
+        exempt_single: bool,
+    ) -> Self {
+        let map = |x: f64| if log { x.log10() } else { x };
+        let mut knots = Vec::new();
+        let mut offset = Vec::new();
+        let mut ghost = Vec::new();
+        if mirrored {
+            for (i, &x) in values.iter().enumerate().skip(1).rev() {
+                knots.push(-map(x));
+                offset.push(i * stride);
+                ghost.push(true);
+            }
+        }
+        for (i, &x) in values.iter().enumerate() {
+            knots.push(map(x));
+            offset.push(i * stride);
+            ghost.push(false);
+        }
+        Axis {
+            knots,
+            offset,
+            ghost,
+            lo: map(values[0]),
+            hi: map(values[values.len() - 1]),
+            exempt_single,
+        }
+    }
+
+    /// Clamps `x`, finds its stencil and writes the data offsets and ghost flags of the
+    /// stencil knots. Returns (stencil, clamped).
+    #[inline(always)]
+    pub(super) fn locate(
+        &self,
+        x: f64,
+        offs: &mut [usize; 4],
+        ghosts: &mut [bool; 4],
+    ) -> (Stencil, bool) {
+        let n = self.knots.len();
+        if n == 1 {
+            offs[0] = self.offset[0];
+            ghosts[0] = false;
+            let clamped = !self.exempt_single && x != self.lo;
+            return (Stencil::single(), clamped);
+        }
+        let clamped = !(x >= self.lo && x <= self.hi);
+        let xc = if x < self.lo {
+            self.lo
+        } else if x > self.hi {
+            self.hi
+        } else {
+            x
+        };
+        let i = pchip::interval(&self.knots, xc);
+        let st = Stencil::new(&self.knots, i, xc);
+        let first = i.saturating_sub(1);
+        offs[..st.n].copy_from_slice(&self.offset[first..first + st.n]);
+        ghosts[..st.n].copy_from_slice(&self.ghost[first..first + st.n]);
+        (st, clamped)
+    }
+}
+
+/// Derivatives along beta on the mirrored beta axis (C_Q odd, C_D and C_L even in beta) at
+/// every real knot of every beta line.
+pub(super) fn beta_derivatives(beta: &Axis, data: &[[f64; 3]], nb: usize) -> Vec<[f64; 3]> {
+    let mut out = vec![[0.0; 3]; data.len()];
+    let n_ext = beta.knots.len();
+    let first_real = n_ext - nb;
+    let mut line = vec![0.0; n_ext];
+    for start in (0..data.len()).step_by(nb) {
+        for k in 0..3 {
+            for (j, y) in line.iter_mut().enumerate() {
+                let v = data[start + beta.offset[j]][k];
+                *y = if beta.ghost[j] && k == 2 { -v } else { v };
+            }
+            let d = pchip::knot_derivatives(&beta.knots, &line);
+            for ib in 0..nb {
+                out[start + ib][k] = d[first_real + ib];
+            }
+        }
+    }
+    out
+}

@@ -38,7 +38,7 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`pchip`] | the 1-D monotone cubic stencils (Fritsch-Carlson) |
+//! | `pchip` | the 1-D monotone cubic stencils (Fritsch-Carlson) |
 //! | `axes` | [`TableAxes`]: validation and the row-major index |
 //! | `prepared` | the axes prepared for the look-up, the derivatives along beta |
 //! | `build` | [`AeroTable`]: its constructors, their checks, the grid points |

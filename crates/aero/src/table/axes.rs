@@ -48,6 +48,8 @@ impl TableAxes {
     /// The row-major index of grid point `(i_mach, i_re, i_alpha, i_beta)`:
     /// `((i_mach * n_re + i_re) * n_alpha + i_alpha) * n_beta + i_beta` (Mach slowest, beta
     /// fastest). This is the order of the data in [`AeroTable::from_values`] and in the CSV.
+    ///
+    /// [`AeroTable::from_values`]: super::AeroTable::from_values
     pub fn index(&self, i_mach: usize, i_re: usize, i_alpha: usize, i_beta: usize) -> usize {
         ((i_mach * self.reynolds.len() + i_re) * self.alpha_rad.len() + i_alpha)
             * self.beta_rad.len()

@@ -1,0 +1,185 @@
+//! The marching solution for the doublet distribution (see the module docs of
+//! [`super`]) and the integrated normal-force slope and centre of pressure.
+
+use super::input::{Formulation, LinearBodyError, Options, check, resample};
+
+/// Normal-force slope and centre of pressure of the body at zero incidence.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyLift {
+    /// dC_N/d(alpha) per rad on the reference area pi r_ref^2.
+    pub cn_alpha_per_rad: f64,
+    /// Centre of pressure from the nose tip (x = 0), m.
+    pub xcp_m: f64,
+    /// Largest beta |dR/dx| on the body: linear theory needs it small (see the module docs).
+    pub max_beta_slope: f64,
+    /// Number of panels used.
+    pub panels: usize,
+}
+
+/// Normal-force slope per rad on the reference area pi r_ref^2, and centre of pressure from
+/// x = 0, of a pointed body of revolution given by stations `x_m` (strictly increasing, from the
+/// nose tip at 0) and `radii_m` (piecewise linear between the stations, 0 at the tip), in
+/// linearized supersonic flow at free-stream Mach `mach` (> 1); default [`Options`].
+#[cfg(test)]
+pub fn normal_force_slope(
+    x_m: &[f64],
+    radii_m: &[f64],
+    mach: f64,
+    ref_radius_m: f64,
+) -> Result<BodyLift, LinearBodyError> {
+    normal_force_slope_with(x_m, radii_m, mach, ref_radius_m, &Options::default())
+}
+
+/// [`normal_force_slope`] with explicit numerical options.
+pub fn normal_force_slope_with(
+    x_m: &[f64],
+    radii_m: &[f64],
+    mach: f64,
+    ref_radius_m: f64,
+    options: &Options,
+) -> Result<BodyLift, LinearBodyError> {
+    let sol = solve(x_m, radii_m, mach, ref_radius_m, options)?;
+    Ok(sol.lift)
+}
+
+/// Full solution on the stations: for diagnostics and tests.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Integrated result.
+    pub lift: BodyLift,
+    /// Stations, m.
+    pub x_m: Vec<f64>,
+    /// Radii at the stations, m.
+    pub radius_m: Vec<f64>,
+    /// Panel ends on the axis, xi_i = x_i - beta R_i, m.
+    pub xi_m: Vec<f64>,
+    /// Doublet strength g at the panel ends (per unit U alpha), m.
+    pub doublet_m: Vec<f64>,
+    /// dC_N_alpha/dx at the stations, per rad per m (on the reference area).
+    pub dcn_dx_per_m: Vec<f64>,
+    /// Phi at the surface points (per unit U alpha), m: the slender-body value is R.
+    pub surface_potential_m: Vec<f64>,
+}
+
+impl Solution {
+    /// Part of C_N_alpha (per rad, on the reference area) carried between stations `x0_m` and
+    /// `x1_m` (trapezoidal rule on the stations inside; exact split at input stations, which are
+    /// always stations): e.g. the nose, cylinder and boattail shares.
+    #[cfg(test)]
+    pub fn cn_alpha_between(&self, x0_m: f64, x1_m: f64) -> f64 {
+        let mut cn = 0.0;
+        for i in 0..self.x_m.len() - 1 {
+            let (xa, xb) = (self.x_m[i], self.x_m[i + 1]);
+            if xa >= x0_m && xb <= x1_m {
+                cn += 0.5 * (xb - xa) * (self.dcn_dx_per_m[i] + self.dcn_dx_per_m[i + 1]);
+            }
+        }
+        cn
+    }
+}
+
+/// Panel-end terms at distance `a` from the field point along the axis, for b = beta r:
+/// (S, T, V) = (sqrt(a^2 - b^2), (a S + b^2 acosh(a/b))/2, (a S - b^2 acosh(a/b))/2), all 0 for
+/// a <= b (outside the Mach cone).
+#[inline]
+fn kernel_terms(a: f64, b: f64) -> (f64, f64, f64) {
+    if a <= b {
+        return (0.0, 0.0, 0.0);
+    }
+    let s = ((a - b) * (a + b)).sqrt();
+    let acosh = ((a + s) / b).ln();
+    let b2a = b * b * acosh;
+    (s, 0.5 * (a * s + b2a), 0.5 * (a * s - b2a))
+}
+
+/// Solves for the doublet distribution and integrates the normal force (see the module docs).
+pub fn solve(
+    x_in_m: &[f64],
+    radii_in_m: &[f64],
+    mach: f64,
+    ref_radius_m: f64,
+    options: &Options,
+) -> Result<Solution, LinearBodyError> {
+    check(x_in_m, radii_in_m, mach, ref_radius_m)?;
+    let beta = (mach * mach - 1.0).sqrt();
+    for k in 0..x_in_m.len() - 1 {
+        let slope = (radii_in_m[k + 1] - radii_in_m[k]) / (x_in_m[k + 1] - x_in_m[k]);
+        if beta * slope >= 1.0 {
+            return Err(LinearBodyError::MachConeInsideBody {
+                x_m: x_in_m[k],
+                beta_slope: beta * slope,
+            });
+        }
+    }
+    let (x, r, slope) = resample(x_in_m, radii_in_m, options.panels);
+    let n = x.len() - 1; // panels
+    let xi: Vec<f64> = x.iter().zip(&r).map(|(x, r)| x - beta * r).collect();
+    let tangency = options.formulation == Formulation::SurfaceTangency;
+
+    // s[j] = g' on panel j; g[i] at xi_i.
+    let mut s = vec![0.0; n];
+    let mut g = vec![0.0; n + 1];
+    let mut phi_x = vec![0.0; n + 1];
+    let mut phi = vec![0.0; n + 1];
+    // terms at the panel ends for the current field point
+    let mut st = vec![(0.0, 0.0, 0.0); n + 1];
+    for i in 1..=n {
+        let (xi_pt, ri) = (x[i], r[i]);
+        let b = beta * ri;
+        for (j, t) in st.iter_mut().enumerate().take(i) {
+            *t = kernel_terms(xi_pt - xi[j], b);
+        }
+        st[i] = (0.0, 0.0, 0.0); // a = b exactly at the own Mach-cone foot
+        // known part from panels 0..i-1 (excluding the unknown s[i-1])
+        let (mut sum_t, mut sum_s, mut sum_v) = (0.0, 0.0, 0.0);
+        for j in 0..i - 1 {
+            sum_t += s[j] * (st[j].1 - st[j + 1].1);
+            sum_s += s[j] * (st[j].0 - st[j + 1].0);
+            sum_v += s[j] * (st[j].2 - st[j + 1].2);
+        }
+        let (cs, ct, cv) = (st[i - 1].0, st[i - 1].1, st[i - 1].2);
+        // Phi_r = -(sum_t + s ct)/r^2, Phi_x = (sum_s + s cs)/r
+        // BC: Phi_r - eps R' Phi_x = -1
+        let eps_slope = if tangency { slope[i] } else { 0.0 };
+        let coef = -ct / (ri * ri) - eps_slope * cs / ri;
+        let rhs = -1.0 + sum_t / (ri * ri) + eps_slope * sum_s / ri;
+        let si = rhs / coef;
+        s[i - 1] = si;
+        g[i] = g[i - 1] + si * (xi[i] - xi[i - 1]);
+        phi_x[i] = (sum_s + si * cs) / ri;
+        phi[i] = (sum_v + si * cv) / ri;
+    }
+
+    let s_ref = std::f64::consts::PI * ref_radius_m * ref_radius_m;
+    let dcn_dx: Vec<f64> = (0..=n)
+        .map(|i| {
+            let factor = if tangency {
+                1.0 + slope[i] * slope[i]
+            } else {
+                1.0
+            };
+            2.0 * std::f64::consts::PI * r[i] * phi_x[i] * factor / s_ref
+        })
+        .collect();
+    let (mut cn, mut moment) = (0.0, 0.0);
+    for i in 0..n {
+        let h = x[i + 1] - x[i];
+        cn += 0.5 * h * (dcn_dx[i] + dcn_dx[i + 1]);
+        moment += 0.5 * h * (x[i] * dcn_dx[i] + x[i + 1] * dcn_dx[i + 1]);
+    }
+    let max_beta_slope = slope.iter().fold(0.0f64, |m, s| m.max(beta * s.abs()));
+    Ok(Solution {
+        lift: BodyLift {
+            cn_alpha_per_rad: cn,
+            xcp_m: moment / cn,
+            max_beta_slope,
+            panels: n,
+        },
+        x_m: x,
+        radius_m: r,
+        xi_m: xi,
+        doublet_m: g,
+        dcn_dx_per_m: dcn_dx,
+        surface_potential_m: phi,
+    })
+}

@@ -1,5 +1,6 @@
 use super::*;
 use crate::geometry::{Body, Nose, NoseShape};
+use flow::SurfacePressureLaw;
 
 fn nose_only(shape: NoseShape, fineness: f64) -> Configuration {
     Configuration {

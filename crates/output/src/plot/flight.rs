@@ -1,0 +1,285 @@
+//! The state and control histories of one flight: twelve panels, events marked.
+
+use std::ops::Range;
+use std::path::Path;
+
+use dynamics::flight::{EventKind, Sample};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::{C1, C2, C3, FONT, padded_range, plot_err, tick_decimals};
+use crate::atomic::write_bytes;
+use crate::{FlightRecord, OutputError, timeline};
+
+/// Structural index limit of the paper, Pa deg (READING.md item 20).
+const Q_ALPHA_LIMIT_PA_DEG: f64 = 150_000.0;
+
+/// A plotted series: legend label, value of a sample, colour.
+type Series = (&'static str, fn(&Sample) -> f64, RGBColor);
+
+/// One panel of the flight figure.
+struct Panel {
+    title: &'static str,
+    y_label: &'static str,
+    series: Vec<Series>,
+    limit: Option<(&'static str, f64)>,
+}
+
+fn flight_panels() -> Vec<Panel> {
+    vec![
+        Panel {
+            title: "Altitude",
+            y_label: "h (km)",
+            series: vec![("h", |s| s.altitude_m / 1000.0, C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Relative speed",
+            y_label: "v_R (m/s)",
+            series: vec![("v_R", |s| s.speed_m_s, C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Flight-path angle",
+            y_label: "γ_R (deg)",
+            series: vec![("γ_R", |s| s.gamma_rad.to_degrees(), C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Heading (from east to north)",
+            y_label: "ζ_R (deg)",
+            series: vec![("ζ_R", |s| s.heading_rad.to_degrees(), C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Thrust angles",
+            y_label: "angle (deg)",
+            series: vec![
+                ("α_T", |s| s.alpha_t_rad.to_degrees(), C1),
+                ("β_T", |s| s.beta_t_rad.to_degrees(), C2),
+            ],
+            limit: None,
+        },
+        Panel {
+            title: "Attitude (BA from LI)",
+            y_label: "angle (deg)",
+            series: vec![
+                ("roll φ", |s| s.roll_rad.to_degrees(), C1),
+                ("pitch θ", |s| s.pitch_rad.to_degrees(), C2),
+                ("yaw ψ", |s| s.yaw_rad.to_degrees(), C3),
+            ],
+            limit: None,
+        },
+        Panel {
+            title: "Dynamic pressure",
+            y_label: "Q (kPa)",
+            series: vec![("Q", |s| s.dynamic_pressure_pa / 1000.0, C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Structural index",
+            y_label: "Q α_tot (kPa deg)",
+            series: vec![("Q α_tot", |s| s.q_alpha_total_pa_deg / 1000.0, C1)],
+            limit: Some(("limit 150 kPa deg", Q_ALPHA_LIMIT_PA_DEG / 1000.0)),
+        },
+        Panel {
+            title: "Aerodynamic angles",
+            y_label: "angle (deg)",
+            series: vec![
+                ("α", |s| s.alpha_rad.to_degrees(), C1),
+                ("β", |s| s.beta_rad.to_degrees(), C2),
+                ("α_tot", |s| s.alpha_total_rad.to_degrees(), C3),
+            ],
+            limit: None,
+        },
+        Panel {
+            title: "Mach number",
+            y_label: "M",
+            series: vec![("M", |s| s.mach, C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Mass",
+            y_label: "m (kg)",
+            series: vec![("m", |s| s.mass_kg, C1)],
+            limit: None,
+        },
+        Panel {
+            title: "Thrust",
+            y_label: "T (kN)",
+            series: vec![("T", |s| s.thrust_n / 1000.0, C1)],
+            limit: None,
+        },
+    ]
+}
+
+/// The state and control histories of one flight as a 4 x 3 panel SVG, with the burnout,
+/// apogee and microgravity window marked.
+pub fn plot_flight(path: impl AsRef<Path>, record: &FlightRecord<'_>) -> Result<(), OutputError> {
+    let path = path.as_ref();
+    let items = timeline(record.flight)?;
+    let samples: Vec<&Sample> = items.iter().map(|i| i.sample()).collect();
+    if samples.len() < 2 {
+        return Err(OutputError::InvalidInput {
+            what: "flight to plot",
+            detail: format!("{} samples and events: need at least 2", samples.len()),
+        });
+    }
+    let markers: Vec<(f64, &'static str)> = record
+        .flight
+        .events
+        .iter()
+        .filter(|e| {
+            matches!(
+                e.kind,
+                EventKind::Burnout
+                    | EventKind::Apogee
+                    | EventKind::MicrogravityStart
+                    | EventKind::MicrogravityEnd
+            )
+        })
+        .map(|e| (e.sample.t_s, e.kind.label()))
+        .collect();
+    let t_range = padded_range(samples.iter().map(|s| s.t_s));
+    let t_range = t_range.start.max(0.0)..t_range.end;
+
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1500, 1650)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| plot_err(path, e))?;
+        let title = format!(
+            "{}: guidance {}, l = {:.2} m, d = {:.2} m, microgravity {:.1} s, apogee {:.1} km",
+            record.name,
+            record.guidance,
+            record.outline.length_m,
+            record.outline.diameter_m,
+            record.flight.summary.microgravity_s,
+            record.flight.summary.apogee_altitude_m / 1000.0
+        );
+        let body = root
+            .titled(&title, (FONT, 22))
+            .map_err(|e| plot_err(path, e))?;
+        for (k, (area, panel)) in body
+            .split_evenly((4, 3))
+            .iter()
+            .zip(flight_panels())
+            .enumerate()
+        {
+            draw_panel(
+                path,
+                area,
+                &panel,
+                &samples,
+                &markers,
+                k == 0,
+                t_range.clone(),
+            )?;
+        }
+        root.present().map_err(|e| plot_err(path, e))?;
+    }
+    write_bytes(path, svg.as_bytes())
+}
+
+fn draw_panel(
+    path: &Path,
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    panel: &Panel,
+    samples: &[&Sample],
+    markers: &[(f64, &'static str)],
+    label_markers: bool,
+    t_range: Range<f64>,
+) -> Result<(), OutputError> {
+    let e = |x| plot_err(path, x);
+    let mut values: Vec<f64> = panel
+        .series
+        .iter()
+        .flat_map(|(_, f, _)| samples.iter().map(move |s| f(s)))
+        .collect();
+    if let Some((_, v)) = panel.limit {
+        values.push(v);
+        values.push(0.0);
+    }
+    let y_range = padded_range(values.into_iter());
+    let mut chart = ChartBuilder::on(area)
+        .caption(panel.title, (FONT, 17))
+        .margin(10)
+        .x_label_area_size(38)
+        .y_label_area_size(62)
+        .build_cartesian_2d(t_range.clone(), y_range.clone())
+        .map_err(e)?;
+    let (xd, yd) = (
+        tick_decimals(t_range.end - t_range.start).saturating_sub(1),
+        tick_decimals(y_range.end - y_range.start).saturating_sub(1),
+    );
+    let x_fmt = move |v: &f64| format!("{v:.xd$}");
+    let y_fmt = move |v: &f64| format!("{v:.yd$}");
+    chart
+        .configure_mesh()
+        .x_label_formatter(&x_fmt)
+        .y_label_formatter(&y_fmt)
+        .x_desc("time since liftoff t (s)")
+        .y_desc(panel.y_label)
+        .label_style((FONT, 12))
+        .axis_desc_style((FONT, 14))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(e)?;
+    for (t, label) in markers {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(*t, y_range.start), (*t, y_range.end)],
+                4,
+                4,
+                RGBColor(150, 150, 150).stroke_width(1),
+            ))
+            .map_err(e)?;
+        if label_markers {
+            let font = (FONT, 11)
+                .into_font()
+                .transform(FontTransform::Rotate270)
+                .color(&RGBColor(110, 110, 110));
+            let y = y_range.start + 0.35 * (y_range.end - y_range.start);
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((*t, y)) + Text::new(label.to_string(), (2, 0), font),
+                ))
+                .map_err(e)?;
+        }
+    }
+    for (label, f, color) in &panel.series {
+        let pts: Vec<(f64, f64)> = samples
+            .iter()
+            .map(|s| (s.t_s, f(s)))
+            .filter(|(t, v)| t.is_finite() && v.is_finite())
+            .collect();
+        let color = *color;
+        chart
+            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+            .map_err(e)?
+            .label(*label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+            });
+    }
+    if let Some((label, v)) = panel.limit {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(t_range.start, v), (t_range.end, v)],
+                8,
+                5,
+                RED.stroke_width(2),
+            ))
+            .map_err(e)?
+            .label(label)
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], RED.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FONT, 12))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(180, 180, 180))
+        .draw()
+        .map_err(e)?;
+    Ok(())
+}

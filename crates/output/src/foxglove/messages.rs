@@ -1,0 +1,140 @@
+//! The messages of the log: frame transforms, location fixes, log lines, rocket states.
+
+use dynamics::flight::{Phase, Sample};
+use nalgebra::{UnitQuaternion, Vector3};
+use serde_json::{Value, json};
+
+use super::time_json;
+use super::writer::ObjectWriter;
+use crate::OutputError;
+use crate::finite::FiniteGuard;
+use crate::geo::{SiteFrame, course_from_north_rad, v_local_enu_m_s};
+
+/// Foxglove's `LogLevel` INFO.
+pub const LOG_LEVEL_INFO: u8 = 2;
+/// Foxglove's `LogLevel` WARNING.
+pub const LOG_LEVEL_WARNING: u8 = 3;
+
+/// A `foxglove.FrameTransform`.
+pub fn frame_transform(
+    g: &mut FiniteGuard,
+    unix_nanos: u64,
+    parent: &str,
+    child: &str,
+    translation_m: &Vector3<f64>,
+    rotation: &UnitQuaternion<f64>,
+) -> Result<Vec<u8>, OutputError> {
+    let mut w = ObjectWriter::new(g);
+    w.time("timestamp", unix_nanos);
+    w.ident("parent_frame_id", parent);
+    w.ident("child_frame_id", child);
+    w.vec3("translation", translation_m)?;
+    w.quat("rotation", rotation)?;
+    Ok(w.finish())
+}
+
+/// A `foxglove.LocationFix` of the rocket (frame `base_link`), with the course and the local
+/// ENU velocity. Latitude is geocentric on the sphere; altitude is above the sphere.
+pub fn location_fix(
+    g: &mut FiniteGuard,
+    unix_nanos: u64,
+    s: &Sample,
+) -> Result<Vec<u8>, OutputError> {
+    let mut w = ObjectWriter::new(g);
+    w.time("timestamp", unix_nanos);
+    w.ident("frame_id", "base_link");
+    w.num("latitude", s.latitude_rad.to_degrees())?;
+    w.num("longitude", s.longitude_rad.to_degrees())?;
+    w.num("altitude", s.altitude_m)?;
+    w.raw(
+        "position_covariance",
+        "[0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0,0.0]",
+    );
+    w.int("position_covariance_type", 0);
+    w.num("heading", course_from_north_rad(s.heading_rad))?;
+    w.vec3("velocity", &v_local_enu_m_s(s))?;
+    w.raw("color", r#"{"r":1.0,"g":0.45,"b":0.1,"a":1.0}"#);
+    Ok(w.finish())
+}
+
+/// A `foxglove.Log` message.
+pub fn log(unix_nanos: u64, level: u8, message: &str, file: &str) -> Value {
+    json!({
+        "timestamp": time_json(unix_nanos),
+        "level": level,
+        "message": message,
+        "name": "srocket",
+        "file": file,
+        "line": 0,
+    })
+}
+
+/// Phase as a number: 0 powered, 1 coast.
+pub fn phase_number(p: Phase) -> i64 {
+    match p {
+        Phase::Powered => 0,
+        Phase::Coast => 1,
+    }
+}
+
+/// The `srocket.RocketState` message of a sample, serialized (one per sample: the hot path of
+/// a log, so written directly rather than through a `serde_json::Value` tree).
+pub fn rocket_state(
+    g: &mut FiniteGuard,
+    unix_nanos: u64,
+    s: &Sample,
+    site: &SiteFrame,
+) -> Result<Vec<u8>, OutputError> {
+    g.at(s.t_s);
+    let deg = |x: f64| x.to_degrees();
+    let mut w = ObjectWriter::new(g);
+    w.time("timestamp", unix_nanos);
+    w.num("t_s", s.t_s)?;
+    w.int("phase", phase_number(s.phase));
+    w.ident("phase_name", s.phase.name());
+    w.num("altitude_m", s.altitude_m)?;
+    w.num("altitude_km", s.altitude_m / 1000.0)?;
+    w.num("latitude_deg", deg(s.latitude_rad))?;
+    w.num("longitude_deg", deg(s.longitude_rad))?;
+    w.num(
+        "downrange_km",
+        site.central_angle_rad(&s.r_ecef_m) * site.radius_m / 1000.0,
+    )?;
+    w.vec3("position_map_m", &site.r_enu_m(&s.r_ecef_m))?;
+    w.num("speed_m_s", s.speed_m_s)?;
+    w.vec3("velocity_enu_m_s", &v_local_enu_m_s(s))?;
+    w.num("gamma_deg", deg(s.gamma_rad))?;
+    w.num("heading_deg", deg(s.heading_rad))?;
+    w.num("course_deg", deg(course_from_north_rad(s.heading_rad)))?;
+    w.num("mass_kg", s.mass_kg)?;
+    w.num("mach", s.mach)?;
+    w.num("reynolds", s.reynolds)?;
+    w.num("dynamic_pressure_pa", s.dynamic_pressure_pa)?;
+    w.num("dynamic_pressure_kpa", s.dynamic_pressure_pa / 1000.0)?;
+    w.num("alpha_deg", deg(s.alpha_rad))?;
+    w.num("beta_deg", deg(s.beta_rad))?;
+    w.num("sigma_deg", deg(s.sigma_rad))?;
+    w.num("alpha_total_deg", deg(s.alpha_total_rad))?;
+    w.num("q_alpha_total_pa_deg", s.q_alpha_total_pa_deg)?;
+    w.num("q_alpha_total_kpa_deg", s.q_alpha_total_pa_deg / 1000.0)?;
+    w.num("alpha_t_deg", deg(s.alpha_t_rad))?;
+    w.num("beta_t_deg", deg(s.beta_t_rad))?;
+    w.num("roll_deg", deg(s.roll_rad))?;
+    w.num("pitch_deg", deg(s.pitch_rad))?;
+    w.num("yaw_deg", deg(s.yaw_rad))?;
+    w.quat("q_body_from_ecef", &s.q_body_from_ecef)?;
+    w.vec3("r_ecef_m", &s.r_ecef_m)?;
+    w.vec3("v_rel_ecef_m_s", &s.v_rel_ecef_m_s)?;
+    w.vec3("r_eci_m", &s.r_eci_m)?;
+    w.vec3("v_eci_m_s", &s.v_eci_m_s)?;
+    w.num("cd", s.cd)?;
+    w.num("cl", s.cl)?;
+    w.num("cq", s.cq)?;
+    w.num("thrust_n", s.thrust_n)?;
+    w.num("thrust_kn", s.thrust_n / 1000.0)?;
+    w.num("thrust_accel_m_s2", s.thrust_accel_m_s2)?;
+    w.num("aero_accel_m_s2", s.aero_accel_m_s2)?;
+    w.num("residual_accel_m_s2", s.residual_accel_m_s2)?;
+    w.num("drag_diagnostic_m_s2", s.drag_diagnostic_m_s2)?;
+    Ok(w.finish())
+}

@@ -88,6 +88,11 @@ pub enum AtmosphereError {
     },
 }
 
+/// The standard acceleration of gravity g0 = 9.806 65 m/s^2, exact by definition (3rd CGPM,
+/// 1901), and the sea-level gravity g0 of the US Standard Atmosphere 1976. The one definition in
+/// srocket: `sizing` and `dynamics::earth` re-export it.
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
+
 /// Lowest geometric altitude of the standard, m; below it properties are clamped.
 pub const MIN_ALTITUDE_M: f64 = lower::Z_MIN_M;
 /// Geometric altitude where the lower and upper parts of the standard meet, m.

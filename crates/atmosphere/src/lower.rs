@@ -10,7 +10,7 @@
 use crate::Properties;
 
 /// Standard gravity at sea level, m/s^2 (the standard's g0).
-pub(crate) const G0_M_S2: f64 = 9.806_65;
+pub(crate) use crate::STANDARD_GRAVITY_M_S2 as G0_M_S2;
 /// Effective Earth radius for geopotential altitude, m (the standard's r0 = 6356.766 km).
 pub(crate) const R0_M: f64 = 6_356_766.0;
 /// Sea-level mean molecular weight of air, kg/kmol (the standard's M0).

@@ -11,8 +11,8 @@ pub const EARTH_MU_M3_S2: f64 = 3.986_004_418e14;
 /// Rotation rate, rad/s (IERS mean angular velocity 7.2921159e-5 rad/s; the paper's
 /// nomenclature writes deg/s^2, a typo).
 pub const EARTH_OMEGA_RAD_S: f64 = 7.292_115_9e-5;
-/// Standard gravity, m/s^2 (CGPM 1901, exact).
-pub const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
+/// Standard gravity, m/s^2, defined once in the `atmosphere` crate.
+pub use atmosphere::STANDARD_GRAVITY_M_S2;
 
 /// Shape and gravity model. Only the sphere exists today; WGS-84 and J2 slot in here.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -30,8 +30,8 @@
 //! ([`size`]).
 #![deny(missing_docs)]
 
-/// Standard gravity g0, m/s^2 (CGPM 1901, exact; READING.md item 10).
-pub const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
+/// Standard gravity g0, m/s^2 (READING.md item 10), defined once in the `atmosphere` crate.
+pub use atmosphere::STANDARD_GRAVITY_M_S2;
 
 mod coefficients;
 mod design;

@@ -1,6 +1,6 @@
 //! The Earth model: a sphere with a point-mass field, rotating at a constant rate.
 //!
-//! Constants from `shared/paper/READING.md` item 10 (the paper does not state them).
+//! Constants from `docs/READING.md` item 10 (the paper does not state them).
 
 use nalgebra::Vector3;
 

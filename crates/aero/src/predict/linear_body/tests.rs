@@ -33,8 +33,8 @@ fn tangent_parabola(ln_m: f64, r_m: f64, n: usize) -> (Vec<f64>, Vec<f64>) {
         .unzip()
 }
 
-/// Arcas body (NASA TN D-4013/4014 geometry, /work/shared/aero/README.md): tangent ogive
-/// 0.270 m, r 0.0286 m; cylinder 0.724 m; conical boattail 0.0458 m to r 0.0186 m.
+/// Arcas body (NASA TN D-4013/4014 geometry, `crates/aero/data/validation/README.md`): tangent
+/// ogive 0.270 m, r 0.0286 m; cylinder 0.724 m; conical boattail 0.0458 m to r 0.0186 m.
 fn arcas() -> (Vec<f64>, Vec<f64>) {
     let (mut x, mut r) = tangent_ogive(0.270, 0.0286, 80);
     x.push(0.270 + 0.724);

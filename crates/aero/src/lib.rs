@@ -51,6 +51,7 @@
 pub mod coefficients;
 pub mod geometry;
 pub mod import;
+mod pchip;
 pub mod predict;
 pub mod table;
 

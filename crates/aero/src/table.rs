@@ -4,7 +4,8 @@
 //! integration. srocket uses a tensor product of local monotone cubic (PCHIP, Fritsch-Carlson)
 //! interpolations, so the transonic drag peak is not overshot: the look-up interpolates along
 //! beta, then alpha, then log10(Reynolds), then Mach, each time on the (up to) four knots around
-//! the point (see [`pchip`]). The Reynolds axis is interpolated in log10(Re).
+//! the point (see `crate::pchip`, the 1-D monotone cubic stencils shared with the nose-flow
+//! tabulation). The Reynolds axis is interpolated in log10(Re).
 //!
 //! Symmetry (a configuration symmetric in its pitch and yaw planes): C_D is even in alpha and
 //! in beta, C_L is odd in alpha and even in beta, C_Q is even in alpha and odd in beta. The
@@ -38,7 +39,6 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | `pchip` | the 1-D monotone cubic stencils (Fritsch-Carlson) |
 //! | `axes` | [`TableAxes`]: validation and the row-major index |
 //! | `prepared` | the axes prepared for the look-up, the derivatives along beta |
 //! | `build` | [`AeroTable`]: its constructors, their checks, the grid points |
@@ -51,13 +51,12 @@ mod build;
 mod csv;
 mod grid;
 mod lookup;
-pub(crate) mod pchip;
 mod prepared;
 #[cfg(test)]
 mod tests;
 
+pub(crate) use crate::pchip::{end_slope_1d, interpolate_1d};
 pub use axes::TableAxes;
 pub use build::AeroTable;
 pub(crate) use grid::GridBuilder;
 pub use lookup::Lookup;
-pub(crate) use pchip::{end_slope_1d, interpolate_1d};

@@ -11,7 +11,7 @@
 
 use crate::AeroError;
 use crate::geometry::NoseShape;
-use crate::table::pchip;
+use crate::pchip;
 
 /// The supersonic wave drag of a nose, as a [`Predictor`](super::Predictor) asks for it once
 /// per configuration.

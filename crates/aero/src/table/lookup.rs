@@ -2,8 +2,8 @@
 //! and Mach on the (up to) four knots around the point, with the symmetry of each coefficient.
 
 use super::build::AeroTable;
-use super::pchip;
 use crate::WindCoefficients;
+use crate::pchip;
 
 /// The result of one table look-up.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,7 +1,7 @@
 //! The axes prepared for the look-up: knots in the interpolation coordinate, mirrored about 0
 //! for the angles, with the data offsets, and the precomputed derivatives along beta.
 
-use super::pchip::{self, Stencil};
+use crate::pchip::{self, Stencil};
 
 /// One axis prepared for the look-up.
 #[derive(Debug, Clone, PartialEq)]

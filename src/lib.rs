@@ -6,6 +6,7 @@
 pub mod cli;
 pub mod commands;
 pub mod error;
+pub mod input;
 pub mod mission;
 pub mod nose_flow_store;
 pub mod outputs;

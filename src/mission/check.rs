@@ -7,7 +7,8 @@ use super::span;
 
 /// Collects problems while a [`super::file::MissionFile`] becomes a [`super::Mission`].
 pub(super) struct Validator<'t> {
-    text: &'t str,
+    /// Places keys in the text (parsed once, however many problems there are).
+    locator: span::Locator<'t>,
     /// The problems so far.
     pub problems: Vec<Problem>,
 }
@@ -15,12 +16,15 @@ pub(super) struct Validator<'t> {
 impl<'t> Validator<'t> {
     /// A validator of `text`, starting with the problems the reader found.
     pub fn new(text: &'t str, problems: Vec<Problem>) -> Self {
-        Self { text, problems }
+        Self {
+            locator: span::Locator::new(text),
+            problems,
+        }
     }
 
     /// Records a problem at `key` (located in the text).
     pub fn problem(&mut self, key: &str, message: String) {
-        let (line, column) = span::locate(self.text, key).unzip();
+        let (line, column) = self.locator.locate(key).unzip();
         self.problems.push(Problem {
             line,
             column,

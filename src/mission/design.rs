@@ -81,28 +81,39 @@ impl Validator<'_> {
         let Some(a) = a else {
             return (AeroSource::Predicted, Some(default));
         };
-        let import = |format, i: &ImportFile, v: &mut Self| AeroSource::Imported {
-            path: base_dir.join(&i.path),
-            format,
-            options: aero::import::ImportOptions {
-                reference_area_m2: v.check_some(
+        let import = |format, i: &ImportFile, v: &mut Self| {
+            if format != aero::import::Format::DatcomFor006 && i.reference_area_m2.is_none() {
+                // Only for006.dat prints a REF AREA; the other formats carry none.
+                v.problem(
                     "aero.reference_area_m2",
-                    i.reference_area_m2,
-                    &r::REFERENCE_AREA_M2,
-                ),
-                reynolds_length_m: Some(v.check(
-                    "aero.reference_length_m",
-                    i.reference_length_m,
-                    &r::REFERENCE_LENGTH_M,
-                )),
-                datcom_length_unit_m: v.check_some(
-                    "aero.datcom_length_unit_m",
-                    i.datcom_length_unit_m,
-                    &r::DATCOM_LENGTH_UNIT_M,
-                ),
-                rasaero_power: i.rasaero_power,
-                axisymmetric_sideslip: true,
-            },
+                    "is required for this import format: the file carries no reference area \
+                     (only for006.dat prints one)"
+                        .into(),
+                );
+            }
+            AeroSource::Imported {
+                path: base_dir.join(&i.path),
+                format,
+                options: aero::import::ImportOptions {
+                    reference_area_m2: v.check_some(
+                        "aero.reference_area_m2",
+                        i.reference_area_m2,
+                        &r::REFERENCE_AREA_M2,
+                    ),
+                    reynolds_length_m: Some(v.check(
+                        "aero.reference_length_m",
+                        i.reference_length_m,
+                        &r::REFERENCE_LENGTH_M,
+                    )),
+                    datcom_length_unit_m: v.check_some(
+                        "aero.datcom_length_unit_m",
+                        i.datcom_length_unit_m,
+                        &r::DATCOM_LENGTH_UNIT_M,
+                    ),
+                    rasaero_power: i.rasaero_power,
+                    axisymmetric_sideslip: true,
+                },
+            }
         };
         use aero::import::Format;
         let source = match &a.source {

@@ -65,14 +65,9 @@ impl std::error::Error for MissionError {}
 /// Failure to load a mission.
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
-    /// The file cannot be read.
-    #[error("cannot read mission file {}: {source}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// Cause.
-        source: std::io::Error,
-    },
+    /// The file cannot be read (missing, not a regular file, too large, not UTF-8).
+    #[error(transparent)]
+    Read(#[from] crate::input::InputError),
     /// The file is not a valid mission.
     #[error("{0}")]
     Invalid(MissionError),

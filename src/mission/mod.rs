@@ -31,7 +31,9 @@ pub use model::{
     AeroSource, DesignSpace, ExplicitVehicle, LogSelection, Mission, MotorSpec, OutputSettings,
     VehicleSpec, slug,
 };
-pub use resolve::{Resolved, read_thrust_curve};
+pub use resolve::{
+    ImportFailure, Resolved, ThrustCurveFailure, read_imported_table, read_thrust_curve,
+};
 
 use check::Validator;
 use file::{FlightFile, MissionFile, OutputFile, VehicleFile};
@@ -43,10 +45,8 @@ impl Mission {
     /// Reads and validates a mission file; the files it names are not read (see
     /// [`Mission::resolve`]).
     pub fn load(path: &Path) -> Result<Mission, LoadError> {
-        let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let text =
+            crate::input::read_user_file(path, "mission file", crate::input::MISSION_MAX_BYTES)?;
         Mission::from_toml(path, &text).map_err(LoadError::Invalid)
     }
 

@@ -90,7 +90,7 @@ pub(super) fn read(text: &str) -> (MissionFile, Vec<Problem>) {
         }
     };
     let mut r = Reader {
-        text,
+        lines: span::Locator::new(text),
         original: root.get_ref(),
         tagged: Vec::new(),
         problems: Vec::new(),
@@ -128,7 +128,8 @@ pub(super) fn read(text: &str) -> (MissionFile, Vec<Problem>) {
 }
 
 struct Reader<'t> {
-    text: &'t str,
+    /// Lines of the text, for placing problems.
+    lines: span::Locator<'t>,
     /// The document as written (key paths of serde errors are found in it).
     original: &'t DeTable<'t>,
     tagged: Vec<Tagged>,
@@ -140,8 +141,10 @@ struct Reader<'t> {
 impl<'t> Reader<'t> {
     fn at_span(&mut self, key: &str, at: Option<Range<usize>>, message: String) {
         let (line, column) = match at {
-            Some(s) => Some(span::line_column(self.text, s.start)).unzip(),
-            None => span::locate(self.text, key).unzip(),
+            Some(s) => Some(self.lines.line_column(s.start)).unzip(),
+            None => span::offset_of(self.original, key)
+                .map(|o| self.lines.line_column(o))
+                .unzip(),
         };
         self.problems.push(Problem {
             line,

@@ -1,17 +1,19 @@
 //! Resolving a loaded mission: reading the files it names (an explicit vehicle's `.eng` thrust
 //! curve, an imported aerodynamic table). Loading ([`super::Mission::from_toml`]) reads no file;
-//! this step reads them all and reports each failure at the mission key that names the file.
+//! this step reads them all (through [`crate::input::read_user_file`]: regular files only, size
+//! capped) and reports each failure at the mission key that names the file.
 
 use std::path::Path;
 use std::sync::Arc;
 
-use aero::AeroTable;
+use aero::{AeroError, AeroTable};
 use dynamics::flight::Motor;
 use dynamics::flight::propulsion::eng::{EngCurve, EngError};
 
 use super::check::Validator;
 use super::error::MissionError;
 use super::model::{AeroSource, Mission, MotorSpec, VehicleSpec};
+use crate::input::{AERO_MAX_BYTES, MOTOR_MAX_BYTES, read_user_file};
 
 /// What the files named by a mission hold.
 #[derive(Debug, Clone)]
@@ -23,9 +25,51 @@ pub struct Resolved {
     pub imported: Option<Arc<AeroTable>>,
 }
 
-/// A RASP `.eng` thrust curve (the one call of the dynamics crate's reader).
-pub fn read_thrust_curve(path: &Path) -> Result<EngCurve, EngError> {
-    dynamics::flight::propulsion::eng::read(path)
+/// A RASP `.eng` thrust curve, read through [`read_user_file`] (regular files only, size
+/// capped) and parsed by the dynamics crate's reader.
+pub fn read_thrust_curve(path: &Path) -> Result<EngCurve, ThrustCurveFailure> {
+    let text =
+        read_user_file(path, "thrust curve", MOTOR_MAX_BYTES).map_err(ThrustCurveFailure::Read)?;
+    dynamics::flight::propulsion::eng::parse(&text).map_err(|e| {
+        ThrustCurveFailure::Parse(EngError::InFile {
+            path: path.to_path_buf(),
+            error: Box::new(e),
+        })
+    })
+}
+
+/// Why a thrust curve could not be had.
+#[derive(Debug, thiserror::Error)]
+pub enum ThrustCurveFailure {
+    /// The file could not be read.
+    #[error(transparent)]
+    Read(crate::input::InputError),
+    /// The file's content is refused (with its line).
+    #[error(transparent)]
+    Parse(EngError),
+}
+
+/// Reads and parses an imported aerodynamic table.
+pub fn read_imported_table(
+    path: &Path,
+    format: aero::import::Format,
+    options: &aero::import::ImportOptions,
+) -> Result<AeroTable, ImportFailure> {
+    let text =
+        read_user_file(path, "aerodynamic table", AERO_MAX_BYTES).map_err(ImportFailure::Read)?;
+    aero::import::parse(&text, &path.display().to_string(), format, options)
+        .map_err(ImportFailure::Parse)
+}
+
+/// Why an imported table could not be had.
+#[derive(Debug, thiserror::Error)]
+pub enum ImportFailure {
+    /// The file could not be read.
+    #[error(transparent)]
+    Read(crate::input::InputError),
+    /// The file's content is refused (with its line).
+    #[error(transparent)]
+    Parse(AeroError),
 }
 
 impl Mission {
@@ -80,8 +124,25 @@ impl Mission {
                 path,
                 format,
                 options,
-            } => match aero::import::load(path, *format, options) {
+            } => match read_imported_table(path, *format, options) {
                 Ok(table) => Some(Arc::new(table)),
+                // An option the file needed is missing or wrong: the mission key says it.
+                Err(ImportFailure::Parse(AeroError::InvalidGeometry { what, value, .. })) => {
+                    let message = if value.is_nan() {
+                        format!(
+                            "is required by {} (the file does not give it)",
+                            path.display()
+                        )
+                    } else {
+                        format!(
+                            "{} is not usable for {}: a finite value > 0 is needed",
+                            super::ranges::Short(value),
+                            path.display()
+                        )
+                    };
+                    v.problem(&format!("aero.{}", mission_key(&what)), message);
+                    None
+                }
                 Err(err) => {
                     v.problem("aero.path", err.to_string());
                     None
@@ -93,5 +154,13 @@ impl Mission {
         } else {
             Err(MissionError::new(self.path.clone(), v.problems))
         }
+    }
+}
+
+/// The mission key of an [`aero::import::ImportOptions`] field.
+fn mission_key(option: &str) -> &str {
+    match option {
+        "reynolds_length_m" => "reference_length_m",
+        other => other,
     }
 }

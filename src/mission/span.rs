@@ -2,14 +2,89 @@
 
 use toml::de::{DeTable, DeValue};
 
-/// 1-based line and column (in characters) of byte `offset` in `text`.
+/// 1-based line and column (in characters) of byte `offset` in `text` (one look-up; for many,
+/// build a [`Locator`]).
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(text.len());
-    let before = &text[..offset];
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let column = before[line_start..].chars().count() + 1;
-    (line, column)
+    Lines::new(text).line_column(text, offset)
+}
+
+/// The start of every line of a text, so that the line and column of an offset cost a binary
+/// search instead of a scan from the start (a file with thousands of problems is located in
+/// linear time, issue 12).
+#[derive(Debug)]
+struct Lines {
+    /// Byte offset of the start of each line.
+    starts: Vec<usize>,
+    /// Whether each line is ASCII (its column is then its byte offset).
+    ascii: Vec<bool>,
+}
+
+impl Lines {
+    fn new(text: &str) -> Self {
+        let mut starts = vec![0];
+        let mut ascii = Vec::new();
+        let mut line_ascii = true;
+        for (i, b) in text.bytes().enumerate() {
+            line_ascii &= b.is_ascii();
+            if b == b'\n' {
+                starts.push(i + 1);
+                ascii.push(line_ascii);
+                line_ascii = true;
+            }
+        }
+        ascii.push(line_ascii);
+        Self { starts, ascii }
+    }
+
+    fn line_column(&self, text: &str, offset: usize) -> (usize, usize) {
+        let mut offset = offset.min(text.len());
+        while !text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let line = self.starts.partition_point(|&s| s <= offset);
+        let start = self.starts[line - 1];
+        let column = if self.ascii[line - 1] {
+            offset - start
+        } else {
+            text[start..offset].chars().count()
+        };
+        (line, column + 1)
+    }
+}
+
+/// Finds key paths in one text, parsing it once (on first use) however many problems it has.
+#[derive(Debug)]
+pub struct Locator<'t> {
+    text: &'t str,
+    lines: Lines,
+    root: std::cell::OnceCell<Option<toml::Spanned<DeTable<'t>>>>,
+}
+
+impl<'t> Locator<'t> {
+    /// A locator of `text` (nothing is parsed yet).
+    pub fn new(text: &'t str) -> Self {
+        Self {
+            text,
+            lines: Lines::new(text),
+            root: std::cell::OnceCell::new(),
+        }
+    }
+
+    /// 1-based line and column of byte `offset`.
+    pub fn line_column(&self, offset: usize) -> (usize, usize) {
+        self.lines.line_column(self.text, offset)
+    }
+
+    /// Line and column of the value at dotted `path` (`a.b[2].c`), or of the deepest part of
+    /// the path that exists (a table header when the key is missing). `None` if nothing
+    /// matches or the text does not parse.
+    pub fn locate(&self, path: &str) -> Option<(usize, usize)> {
+        let root = self
+            .root
+            .get_or_init(|| DeTable::parse(self.text).ok())
+            .as_ref()?;
+        offset_of(root.get_ref(), path).map(|o| self.line_column(o))
+    }
 }
 
 /// One step of a key path.
@@ -37,13 +112,11 @@ fn steps(path: &str) -> Vec<Step<'_>> {
     out
 }
 
-/// Line and column of the value at dotted `path` (`a.b[2].c`), or of the deepest part of the
-/// path that exists (a table header when the key is missing). `None` if nothing matches or the
-/// text does not parse.
-pub fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
-    let root = DeTable::parse(text).ok()?;
+/// Byte offset of the value at dotted `path` (`a.b[2].c`) in a parsed document, or of the
+/// deepest part of the path that exists. `None` if nothing matches.
+pub fn offset_of(root: &DeTable<'_>, path: &str) -> Option<usize> {
     let mut best: Option<usize> = None;
-    let mut table: Option<&DeTable<'_>> = Some(root.get_ref());
+    let mut table: Option<&DeTable<'_>> = Some(root);
     let mut value: Option<&DeValue<'_>> = None;
     for step in steps(path) {
         let next = match (step, table, value) {
@@ -68,7 +141,7 @@ pub fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
             _ => None,
         };
     }
-    best.map(|b| line_column(text, b))
+    best
 }
 
 /// The dotted key path (`a.b[2].c`) at byte `offset`: the deepest key whose name or value
@@ -103,12 +176,16 @@ mod tests {
     fn finds_nested_keys_and_array_items() {
         let text =
             "a = 1\n[b]\nc = 2.5\nlist = [1, 2,\n  3]\n[[b.items]]\nx = 1\n[[b.items]]\nx = 7\n";
-        assert_eq!(locate(text, "a"), Some((1, 5)));
-        assert_eq!(locate(text, "b.c"), Some((3, 5)));
-        assert_eq!(locate(text, "b.list[2]"), Some((5, 3)));
-        assert_eq!(locate(text, "b.items[1].x"), Some((9, 5)));
+        let l = Locator::new(text);
+        let locate = |p: &str| l.locate(p);
+        assert_eq!(locate("a"), Some((1, 5)));
+        assert_eq!(locate("b.c"), Some((3, 5)));
+        assert_eq!(locate("b.list[2]"), Some((5, 3)));
+        assert_eq!(locate("b.items[1].x"), Some((9, 5)));
         // A missing key falls back to the deepest part that exists.
-        assert_eq!(locate(text, "b.missing").map(|p| p.0), Some(2));
+        assert_eq!(locate("b.missing").map(|p| p.0), Some(2));
+        assert_eq!(line_column("ab\ncé\u{e9}d", 8), (2, 4));
+        assert_eq!(l.line_column(text.len() + 5).0, 10);
         let root = DeTable::parse(text).unwrap();
         let at = |needle: &str| path_at(root.get_ref(), text.find(needle).unwrap());
         assert_eq!(at("2.5").as_deref(), Some("b.c"));

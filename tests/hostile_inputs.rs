@@ -1,0 +1,200 @@
+//! Hostile input files (issue 12): special files and oversized files as a mission, a thrust
+//! curve or an imported table; broken imports through every command; thousands of problems in
+//! one mission. Each is refused with exit code 2 and a message naming the file, never read
+//! until memory runs out, never blocking.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use srocket::mission::Mission;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs `srocket args...` in `cwd`, killing it after 60 s (a blocked read fails the test
+/// instead of hanging it). Exit code and standard error.
+fn srocket(cwd: &Path, args: &[&str]) -> (Option<i32>, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_srocket"))
+        .args(args)
+        .current_dir(cwd)
+        .env("SROCKET_CACHE_DIR", "")
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let mut err = String::new();
+            std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut err).unwrap();
+            return (status.code(), err);
+        }
+        if started.elapsed() > Duration::from_secs(60) {
+            child.kill().unwrap();
+            panic!("srocket {args:?} did not end within 60 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The demo explicit mission in `dir`, its motor file and an `[aero]` section as given.
+fn explicit_mission(dir: &Path, motor: &str, aero: &str) -> PathBuf {
+    let text = std::fs::read_to_string(repo().join("missions/demo_explicit.toml"))
+        .unwrap()
+        .replace("motors/srocket_demo_m.eng", motor)
+        .replace("[flight]", &format!("{aero}\n[flight]"));
+    let path = dir.join("hostile.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn demo_motor() -> String {
+    repo()
+        .join("missions/motors/srocket_demo_m.eng")
+        .display()
+        .to_string()
+}
+
+fn expect_bad_input(dir: &Path, command: &str, mission: &Path, wants: &[&str]) {
+    let (code, err) = srocket(dir, &[command, mission.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{command}: {err}");
+    for want in wants {
+        assert!(err.contains(want), "{command}: no {want:?} in\n{err}");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn regress_a_fifo_or_a_device_is_refused_without_blocking() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("mission.toml");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        for command in ["check", "fly", "run"] {
+            expect_bad_input(
+                dir.path(),
+                command,
+                &fifo,
+                &["is a named pipe (FIFO), not a regular file"],
+            );
+        }
+        // a FIFO as the motor file or the imported table
+        let m = explicit_mission(dir.path(), fifo.to_str().unwrap(), "");
+        expect_bad_input(
+            dir.path(),
+            "check",
+            &m,
+            &["`vehicle.explicit.motor.file`", "FIFO"],
+        );
+    }
+    for command in ["check", "fly", "aero"] {
+        expect_bad_input(
+            dir.path(),
+            command,
+            Path::new("/dev/zero"),
+            &["mission file /dev/zero is a character device"],
+        );
+    }
+    let m = explicit_mission(dir.path(), "/dev/zero", "");
+    expect_bad_input(
+        dir.path(),
+        "fly",
+        &m,
+        &["thrust curve /dev/zero is a character device"],
+    );
+    let aero = "[aero]\nsource = \"rasaero\"\npath = \"/dev/zero\"\nreference_area_m2 = 0.02\n\
+                reference_length_m = 4.5\n";
+    let m = explicit_mission(dir.path(), &demo_motor(), aero);
+    for command in ["check", "fly"] {
+        expect_bad_input(
+            dir.path(),
+            command,
+            &m,
+            &[
+                "hostile.toml:50:",
+                "`aero.path`",
+                "/dev/zero is a character device",
+            ],
+        );
+    }
+    expect_bad_input(dir.path(), "check", dir.path(), &["is a directory"]);
+}
+
+#[test]
+fn regress_an_oversized_mission_is_refused_with_the_cap() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("huge.toml");
+    // sparse: no 17 MiB written
+    let f = std::fs::File::create(&path).unwrap();
+    f.set_len(17 << 20).unwrap();
+    expect_bad_input(
+        dir.path(),
+        "check",
+        &path,
+        &["huge.toml is larger than 16 MiB"],
+    );
+}
+
+#[test]
+fn regress_a_broken_import_is_bad_input_from_every_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = repo().join("crates/aero/tests/data/import/for006_sweep.dat");
+    let half: String = std::fs::read_to_string(sweep)
+        .unwrap()
+        .lines()
+        .take(32)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(dir.path().join("half.dat"), half).unwrap();
+    let aero =
+        "[aero]\nsource = \"datcom_for006\"\npath = \"half.dat\"\nreference_length_m = 4.5\n";
+    let m = explicit_mission(dir.path(), &demo_motor(), aero);
+    for command in ["check", "fly", "aero"] {
+        expect_bad_input(
+            dir.path(),
+            command,
+            &m,
+            &[
+                "hostile.toml:50:",
+                "`aero.path`",
+                "half.dat:20: the file has one Mach number",
+            ],
+        );
+    }
+    // a format that carries no reference area needs the mission key, found by `check`
+    let aero = "[aero]\nsource = \"rasaero\"\npath = \"r.csv\"\nreference_length_m = 4.5\n";
+    let m = explicit_mission(dir.path(), &demo_motor(), aero);
+    expect_bad_input(
+        dir.path(),
+        "check",
+        &m,
+        &[
+            "hostile.toml:",
+            "`aero.reference_area_m2`: is required for this import format",
+        ],
+    );
+}
+
+#[test]
+fn regress_check_cost_is_linear_in_the_number_of_problems() {
+    // 8 000 bad payloads took 20 s on 75d3460 (every problem re-parsed the whole text to find
+    // its line). A benchmark-free bound: 5 s is generous for what now takes milliseconds.
+    let base = std::fs::read_to_string(repo().join("missions/malindi_radial.toml")).unwrap();
+    let bad = vec!["-1.0"; 8000].join(",\n  ");
+    let text = base.replace(
+        "payloads_kg = [50.0, 100.0, 200.0]",
+        &format!("payloads_kg = [\n  {bad}\n]"),
+    );
+    let started = Instant::now();
+    let e = Mission::from_toml(Path::new("many.toml"), &text).unwrap_err();
+    let s = started.elapsed().as_secs_f64();
+    assert_eq!(e.problems.len(), 8000);
+    let last = e.problems.last().unwrap();
+    assert_eq!(last.key, "design.payloads_kg[7999]");
+    let first = text.lines().position(|l| l == "  -1.0,").unwrap() + 1;
+    assert_eq!(last.line, Some(first + 7999));
+    assert!(s < 5.0, "8 000 problems took {s:.1} s");
+}

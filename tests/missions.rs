@@ -384,3 +384,12 @@ fn loading_is_pure_and_resolving_reads_the_named_files() {
         Some(dynamics::flight::Motor::Curve { .. })
     ));
 }
+
+/// A missing required section is reported at its key (issue 12, "Messages": serde's "missing
+/// field" named no key).
+#[test]
+fn regress_a_missing_section_is_named() {
+    let text = sun_text().replace("[guidance]", "[guidancex]");
+    let msg = problems_of(&text);
+    assert!(msg.contains("`guidance`: is missing"), "{msg}");
+}

@@ -164,7 +164,8 @@ impl<'t> Reader<'t> {
         self.known.push(key);
         let Some(value) = table.remove(key) else {
             if required {
-                self.at_span("", None, format!("missing field `{key}`"));
+                // at the key, so that the refusal names it (there is no line to give)
+                self.at_span(key, None, "is missing; every mission file needs it".into());
             }
             return None;
         };
@@ -335,6 +336,20 @@ mod tests {
                 .any(|p| p.contains("guidance.law: law \"sun_pointing\" needs `eta_deg`")),
             "{p:?}"
         );
+    }
+
+    #[test]
+    fn a_missing_section_is_named() {
+        let text = "schema_version = 1\nname = \"x\"\n";
+        let p = read(text).1;
+        for key in ["launch", "vehicle", "guidance"] {
+            assert!(
+                p.iter()
+                    .any(|p| p.key == key && p.message.contains("is missing")),
+                "{key}: {p:?}"
+            );
+        }
+        assert!(p.iter().all(|p| !p.key.is_empty()), "{p:?}");
     }
 
     #[test]

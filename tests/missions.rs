@@ -385,6 +385,36 @@ fn loading_is_pure_and_resolving_reads_the_named_files() {
     ));
 }
 
+/// Issue 12 ("`check` misses what `run`/`fly` refuse"): explicit geometries that `check`
+/// accepted and the aerodynamic prediction refused with exit code 1 are refused at their key.
+#[test]
+fn regress_check_refuses_the_geometries_the_prediction_refuses() {
+    let base = std::fs::read_to_string(missions_dir().join("demo_explicit.toml")).unwrap();
+    for (from, to, needle) in [
+        (
+            "le_sweep_deg = 45.0",
+            "le_sweep_deg = -20.0",
+            "`vehicle.explicit.fins[0].le_sweep_deg`: -20 deg is out of range; allowed: 0 <= value <= 80 deg",
+        ),
+        (
+            "count = 4",
+            "count = 0",
+            "`vehicle.explicit.fins[0].count`: 0 panels",
+        ),
+        (
+            "nose = { shape = \"haack\", c = 0.0, length_m = 0.8 }",
+            "nose = { shape = \"tangent_ogive\", length_m = 0.05 }",
+            "`vehicle.explicit.nose.length_m`: 0.05 m is shorter than the base radius",
+        ),
+    ] {
+        assert!(base.contains(from), "{from}");
+        let msg = problems_of(&base.replace(from, to));
+        assert!(msg.contains(needle), "{to}: {msg}");
+        let line = base.lines().position(|l| l.contains(from)).unwrap() + 1;
+        assert!(msg.contains(&format!("bad.toml:{line}:")), "{to}: {msg}");
+    }
+}
+
 /// A missing required section is reported at its key (issue 12, "Messages": serde's "missing
 /// field" named no key).
 #[test]

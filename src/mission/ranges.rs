@@ -188,8 +188,10 @@ pub const NOSE_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");
 pub const BOATTAIL_LENGTH_M: Range = Range::open_closed(0.0, 50.0, "m");
 /// Exposed span of one fin panel.
 pub const FIN_SPAN_M: Range = Range::open_closed(0.0, 20.0, "m");
-/// Fin leading-edge sweep.
-pub const LE_SWEEP_DEG: Range = Range::open(-80.0, 80.0, "deg");
+/// Fin leading-edge sweep: no forward sweep, and at most 80 deg, inside the aerodynamic
+/// prediction's `0 <= sweep <= aero::geometry::MAX_FIN_LE_SWEEP_RAD` (issue 12: -80 deg was
+/// accepted here and refused by the prediction with exit code 1).
+pub const LE_SWEEP_DEG: Range = Range::closed(0.0, 80.0, "deg");
 /// Liftoff mass.
 pub const LIFTOFF_KG: Range = Range::open_closed(0.0, 1e7, "kg");
 /// Constant thrust.
@@ -265,6 +267,16 @@ mod tests {
         );
         assert!(!LATITUDE_DEG.contains(f64::NAN));
         assert!(AZIMUTH_DEG.contains(0.0) && !AZIMUTH_DEG.contains(360.0));
+    }
+
+    #[test]
+    fn regress_fin_sweep_inside_what_the_prediction_takes() {
+        assert!(!LE_SWEEP_DEG.contains(-1.0));
+        assert!(LE_SWEEP_DEG.contains(0.0));
+        let Bound::Closed(hi) = LE_SWEEP_DEG.hi else {
+            panic!("{LE_SWEEP_DEG:?}")
+        };
+        assert!(hi.to_radians() <= aero::geometry::MAX_FIN_LE_SWEEP_RAD);
     }
 
     #[test]

@@ -129,6 +129,7 @@ impl Validator<'_> {
     /// `[vehicle.explicit]`; a thrust curve is named, not read (see [`super::resolve`]).
     pub(super) fn explicit(&mut self, base_dir: &Path, e: &ExplicitFile) -> ExplicitVehicle {
         let k = "vehicle.explicit";
+        let before = self.problems.len();
         let d = self.check(
             &format!("{k}.body.diameter_m"),
             e.body.diameter_m,
@@ -145,6 +146,18 @@ impl Validator<'_> {
             &r::NOSE_LENGTH_M,
         );
         let shape = self.nose_shape(&format!("{k}.nose"), e.nose.shape);
+        // a circular arc tangent to the cylinder reaches the axis only if L >= R
+        if shape == NoseShape::TangentOgive && nose_len > 0.0 && d > 0.0 && nose_len < 0.5 * d {
+            self.problem(
+                &format!("{k}.nose.length_m"),
+                format!(
+                    "{} m is shorter than the base radius: a tangent ogive that short does not \
+                     close; allowed: >= {} m",
+                    Short(nose_len),
+                    Short(0.5 * d)
+                ),
+            );
+        }
         let boattail = e.boattail.as_ref().map(|b| aero::Boattail {
             length_m: self.check(
                 &format!("{k}.boattail.length_m"),
@@ -193,20 +206,31 @@ impl Validator<'_> {
                 path: base_dir.join(file),
             },
         };
-        ExplicitVehicle {
-            configuration: aero::Configuration {
-                nose: aero::Nose {
-                    shape,
-                    length_m: nose_len,
-                    base_diameter_m: d,
-                },
-                body: aero::Body {
-                    diameter_m: d,
-                    length_m: body_len,
-                },
-                boattail,
-                fin_sets,
+        let configuration = aero::Configuration {
+            nose: aero::Nose {
+                shape,
+                length_m: nose_len,
+                base_diameter_m: d,
             },
+            body: aero::Body {
+                diameter_m: d,
+                length_m: body_len,
+            },
+            boattail,
+            fin_sets,
+        };
+        // what the aerodynamic prediction refuses, `check` refuses (issue 12); the checks
+        // above place every such problem at its key, this is the net under them
+        if self.problems.len() == before
+            && let Err(err) = configuration.validate()
+        {
+            self.problem(
+                k,
+                format!("the aerodynamic prediction refuses the geometry: {err}"),
+            );
+        }
+        ExplicitVehicle {
+            configuration,
             liftoff_kg: liftoff,
             propellant_kg: prop,
             coast_kg: coast,
@@ -222,6 +246,15 @@ impl Validator<'_> {
             fin.root_chord_m,
             &Range::open_closed(0.0, total_m, "m"),
         );
+        if fin.count == 0 {
+            // a sized vehicle's count of 0 means no such fins; a listed fin set has panels
+            self.problem(
+                &key("count"),
+                "0 panels: a fin set needs 2 to 8 (remove the [[vehicle.explicit.fins]] entry \
+                 for none)"
+                    .into(),
+            );
+        }
         aero::FinSet {
             count: self.count(&key("count"), fin.count),
             root_chord_m: root,

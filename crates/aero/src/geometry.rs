@@ -221,6 +221,9 @@ const NOSE_QUADRATURE_NODES: usize = 256;
 /// Largest fin thickness over chord accepted anywhere on a panel (thin-airfoil methods).
 pub const MAX_FIN_THICKNESS_RATIO: f64 = 0.3;
 
+/// Largest fin leading-edge sweep, rad (80.2 deg); the sweep is at least 0 (no forward sweep).
+pub const MAX_FIN_LE_SWEEP_RAD: f64 = 1.4;
+
 /// Midpoint nodes in t of the substitution x/L = (1 - cos(pi t))/2, which clusters nodes at the
 /// tip and at the base and removes the integrable infinite slopes of the power-series and Haack
 /// noses at the tip. Yields (x/L, d(x/L)) pairs.
@@ -619,7 +622,9 @@ impl Configuration {
                     &format!("0 <= tip chord <= root chord {} m", f.root_chord_m),
                 ));
             }
-            if !(f.le_sweep_rad.is_finite() && (0.0..=1.4).contains(&f.le_sweep_rad)) {
+            if !(f.le_sweep_rad.is_finite()
+                && (0.0..=MAX_FIN_LE_SWEEP_RAD).contains(&f.le_sweep_rad))
+            {
                 return Err(err(
                     p("le_sweep_rad"),
                     f.le_sweep_rad,

@@ -23,10 +23,7 @@ fn mission(name: &str) -> PathBuf {
 fn small_mission(dir: &Path) -> PathBuf {
     let text = std::fs::read_to_string(mission("malindi_sun.toml")).unwrap();
     let replaced = text
-        .replace(
-            "payloads_kg = [50.0, 100.0, 200.0]",
-            "payloads_kg = [50.0]",
-        )
+        .replace("payloads_kg = [50.0, 100.0, 200.0]", "payloads_kg = [50.0]")
         .replace(
             "length_m = { min = 3.0, max = 15.0, step = 1.0 }",
             "length_m = { min = 6.0, max = 12.0, step = 1.0 }",

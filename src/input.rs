@@ -6,7 +6,8 @@
 //! directory gives an OS error that names no file. Only regular files are read (symbolic links
 //! are followed to what they name), the file is opened without blocking (`O_NONBLOCK`, so a
 //! FIFO swapped in after the check cannot block either) and checked again once open, and at
-//! most `max_bytes` are read, whatever the file claims its size is.
+//! most `max_bytes` are read, whatever the file claims its size is. The text must be UTF-8; a
+//! leading byte-order mark is dropped.
 
 use std::fmt;
 use std::io::Read;
@@ -182,12 +183,20 @@ pub fn read_user_file(path: &Path, what: &str, max_bytes: u64) -> Result<String,
     if bytes.len() as u64 > max_bytes {
         return Err(too_large());
     }
-    String::from_utf8(bytes).map_err(|e| InputError::NotText {
+    let mut text = String::from_utf8(bytes).map_err(|e| InputError::NotText {
         what: what.to_string(),
         path: path.to_path_buf(),
         offset: e.utf8_error().valid_up_to(),
-    })
+    })?;
+    // A UTF-8 byte-order mark (some Windows editors write one) is not part of the text.
+    if text.starts_with(BOM) {
+        text.drain(..BOM.len_utf8());
+    }
+    Ok(text)
 }
+
+/// The byte-order mark, U+FEFF.
+const BOM: char = '\u{feff}';
 
 #[cfg(test)]
 mod tests {
@@ -217,6 +226,12 @@ mod tests {
         assert_eq!(
             read_user_file(&path, "mission file", 2048).unwrap().len(),
             2048
+        );
+        std::fs::write(&path, "\u{feff}name = 1\n").unwrap();
+        assert_eq!(
+            read_user_file(&path, "mission file", 1024).unwrap(),
+            "name = 1\n",
+            "the byte-order mark is dropped"
         );
         std::fs::write(&path, b"ok\xff").unwrap();
         let e = read_user_file(&path, "mission file", 1024).unwrap_err();

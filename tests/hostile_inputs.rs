@@ -138,6 +138,28 @@ fn regress_an_oversized_mission_is_refused_with_the_cap() {
     );
 }
 
+/// Issue 12, "Messages": the `.eng` reader refused a UTF-8 byte-order mark and CR-only line
+/// endings ("the header needs 7 fields, found 1"); the same curve written either way is read.
+#[test]
+fn regress_a_thrust_curve_with_a_bom_or_cr_line_ends_is_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let curve = std::fs::read_to_string(demo_motor()).unwrap();
+    for (name, text) in [
+        ("bom.eng", format!("\u{feff}{curve}")),
+        ("cr.eng", curve.replace("\r\n", "\n").replace('\n', "\r")),
+        (
+            "bom_cr.eng",
+            format!("\u{feff}{}", curve.replace('\n', "\r")),
+        ),
+    ] {
+        let motor = dir.path().join(name);
+        std::fs::write(&motor, text).unwrap();
+        let path = explicit_mission(dir.path(), motor.to_str().unwrap(), "");
+        let mission = Mission::load(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        mission.resolve().unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+}
+
 #[test]
 fn regress_a_broken_import_is_bad_input_from_every_command() {
     let dir = tempfile::tempdir().unwrap();

@@ -26,10 +26,14 @@ pub struct Resolved {
 }
 
 /// A RASP `.eng` thrust curve, read through [`read_user_file`] (regular files only, size
-/// capped) and parsed by the dynamics crate's reader.
+/// capped, a byte-order mark dropped) and parsed by the dynamics crate's reader. Old Mac line
+/// endings (CR only, no LF anywhere) are read as line ends.
 pub fn read_thrust_curve(path: &Path) -> Result<EngCurve, ThrustCurveFailure> {
-    let text =
+    let mut text =
         read_user_file(path, "thrust curve", MOTOR_MAX_BYTES).map_err(ThrustCurveFailure::Read)?;
+    if text.contains('\r') && !text.contains('\n') {
+        text = text.replace('\r', "\n");
+    }
     dynamics::flight::propulsion::eng::parse(&text).map_err(|e| {
         ThrustCurveFailure::Parse(EngError::InFile {
             path: path.to_path_buf(),

@@ -90,7 +90,7 @@ pub(super) fn read(text: &str) -> (MissionFile, Vec<Problem>) {
         }
     };
     let mut r = Reader {
-        text,
+        lines: span::Locator::new(text),
         original: root.get_ref(),
         tagged: Vec::new(),
         problems: Vec::new(),
@@ -128,7 +128,8 @@ pub(super) fn read(text: &str) -> (MissionFile, Vec<Problem>) {
 }
 
 struct Reader<'t> {
-    text: &'t str,
+    /// Lines of the text, for placing problems.
+    lines: span::Locator<'t>,
     /// The document as written (key paths of serde errors are found in it).
     original: &'t DeTable<'t>,
     tagged: Vec<Tagged>,
@@ -140,8 +141,10 @@ struct Reader<'t> {
 impl<'t> Reader<'t> {
     fn at_span(&mut self, key: &str, at: Option<Range<usize>>, message: String) {
         let (line, column) = match at {
-            Some(s) => Some(span::line_column(self.text, s.start)).unzip(),
-            None => span::locate(self.text, key).unzip(),
+            Some(s) => Some(self.lines.line_column(s.start)).unzip(),
+            None => span::offset_of(self.original, key)
+                .map(|o| self.lines.line_column(o))
+                .unzip(),
         };
         self.problems.push(Problem {
             line,
@@ -161,7 +164,8 @@ impl<'t> Reader<'t> {
         self.known.push(key);
         let Some(value) = table.remove(key) else {
             if required {
-                self.at_span("", None, format!("missing field `{key}`"));
+                // at the key, so that the refusal names it (there is no line to give)
+                self.at_span(key, None, "is missing; every mission file needs it".into());
             }
             return None;
         };
@@ -332,6 +336,20 @@ mod tests {
                 .any(|p| p.contains("guidance.law: law \"sun_pointing\" needs `eta_deg`")),
             "{p:?}"
         );
+    }
+
+    #[test]
+    fn a_missing_section_is_named() {
+        let text = "schema_version = 1\nname = \"x\"\n";
+        let p = read(text).1;
+        for key in ["launch", "vehicle", "guidance"] {
+            assert!(
+                p.iter()
+                    .any(|p| p.key == key && p.message.contains("is missing")),
+                "{key}: {p:?}"
+            );
+        }
+        assert!(p.iter().all(|p| !p.key.is_empty()), "{p:?}");
     }
 
     #[test]

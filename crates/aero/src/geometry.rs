@@ -26,6 +26,6 @@ mod tests;
 
 pub use body::{Boattail, Body};
 pub use configuration::Configuration;
-pub use fins::{FinProfile, FinSet, FinThickness, MAX_FIN_THICKNESS_RATIO};
+pub use fins::{FinProfile, FinSet, FinThickness, MAX_FIN_LE_SWEEP_RAD, MAX_FIN_THICKNESS_RATIO};
 pub(crate) use nose::nose_nodes;
 pub use nose::{Nose, NoseShape};

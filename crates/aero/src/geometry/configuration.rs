@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::body::{Boattail, Body};
-use super::fins::{FinSet, FinThickness, MAX_FIN_THICKNESS_RATIO};
+use super::fins::{FinSet, FinThickness, MAX_FIN_LE_SWEEP_RAD, MAX_FIN_THICKNESS_RATIO};
 use super::nose::{Nose, NoseShape};
 use crate::AeroError;
 
@@ -168,7 +168,9 @@ impl Configuration {
                     &format!("0 <= tip chord <= root chord {} m", f.root_chord_m),
                 ));
             }
-            if !(f.le_sweep_rad.is_finite() && (0.0..=1.4).contains(&f.le_sweep_rad)) {
+            if !(f.le_sweep_rad.is_finite()
+                && (0.0..=MAX_FIN_LE_SWEEP_RAD).contains(&f.le_sweep_rad))
+            {
                 return Err(err(
                     p("le_sweep_rad"),
                     f.le_sweep_rad,

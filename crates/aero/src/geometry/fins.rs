@@ -112,6 +112,9 @@ impl FinSet {
 /// Largest fin thickness over chord accepted anywhere on a panel (thin-airfoil methods).
 pub const MAX_FIN_THICKNESS_RATIO: f64 = 0.3;
 
+/// Largest fin leading-edge sweep, rad (80.2 deg); the sweep is at least 0 (no forward sweep).
+pub const MAX_FIN_LE_SWEEP_RAD: f64 = 1.4;
+
 impl FinSet {
     /// Taper ratio tip/root.
     pub fn taper_ratio(&self) -> f64 {

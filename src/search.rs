@@ -146,6 +146,22 @@ impl SearchContext {
                     ))
                     .into());
                 };
+                use crate::mission::ranges::{self as r, Range, Short};
+                let arg = |flag: &str, v: f64, range: &Range| {
+                    if range.contains(v) {
+                        Ok(())
+                    } else {
+                        Err(crate::error::bad(anyhow::anyhow!(
+                            "{flag} {} {} is out of range; allowed: {range} {}",
+                            Short(v),
+                            range.unit,
+                            range.unit
+                        )))
+                    }
+                };
+                arg("--length", l, &r::SIZED_LENGTH_M)?;
+                arg("--diameter", d, &r::SIZED_DIAMETER_M)?;
+                arg("--payload", m, &r::PAYLOAD_KG)?;
                 let design = sizing::Design {
                     length_m: l,
                     diameter_m: d,

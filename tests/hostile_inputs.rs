@@ -220,3 +220,40 @@ fn regress_check_cost_is_linear_in_the_number_of_problems() {
     assert_eq!(last.line, Some(first + 7999));
     assert!(s < 5.0, "8 000 problems took {s:.1} s");
 }
+
+/// `fly -l 1e200` and a grid up to 1e308 m (on 75d3460: a panic at `f64::clamp` in the
+/// prediction, exit 101, and `check` said ok to the grid). Both are refused at their flag or key
+/// with the allowed range, exit 2.
+#[test]
+fn regress_absurd_sizes_are_refused_with_their_range() {
+    let tmp = tempfile::tempdir().unwrap();
+    let radial = repo().join("missions/malindi_radial.toml");
+    let radial = radial.to_str().unwrap();
+    for (flag, value, range) in [
+        ("--length", "1e200", "allowed: 0.5 <= value <= 100 m"),
+        ("--diameter", "1e-300", "allowed: 0.01 <= value <= 10 m"),
+        ("--payload", "1e300", "allowed: 0 <= value <= 100000 kg"),
+    ] {
+        let mut args = vec!["fly", radial, "-l", "7.29", "-d", "0.3645", "-p", "50"];
+        let at = args.iter().position(|a| *a == &flag[1..3]).unwrap();
+        args[at + 1] = value;
+        let (code, err) = srocket(tmp.path(), &args);
+        assert_eq!(code, Some(2), "fly {flag} {value}: {err}");
+        assert!(
+            err.contains(&format!("{flag} {value} ")) && err.contains(range),
+            "fly {flag} {value}: {err}"
+        );
+    }
+    let text = std::fs::read_to_string(radial).unwrap().replace(
+        "length_m = { min = 3.0, max = 15.0, step = 1.0 }",
+        "length_m = { min = 3.0, max = 1e308, step = 1.0 }",
+    );
+    let file = tmp.path().join("huge_grid.toml");
+    std::fs::write(&file, text).unwrap();
+    let (code, err) = srocket(tmp.path(), &["check", file.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("`design.length_m.max`") && err.contains("<= 100 m"),
+        "{err}"
+    );
+}

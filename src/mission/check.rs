@@ -99,15 +99,16 @@ impl<'t> Validator<'t> {
         }
     }
 
-    /// An inclusive grid `min, min + step, ..., <= max` (at most
+    /// An inclusive grid `min, min + step, ..., <= max` inside `bounds` (at most
     /// [`super::ranges::MAX_GRID_VALUES`] values), empty when its keys are wrong.
-    pub fn grid(&mut self, key: &str, g: &super::file::GridFile, unit: &'static str) -> Vec<f64> {
+    pub fn grid(&mut self, key: &str, g: &super::file::GridFile, bounds: &Range) -> Vec<f64> {
         use Bound::{Closed, Open, Unbounded};
-        let min = self.check(&format!("{key}.min"), g.min, &Range::above(0.0, unit));
+        let unit = bounds.unit;
+        let min = self.check(&format!("{key}.min"), g.min, bounds);
         let max = self.check(
             &format!("{key}.max"),
             g.max,
-            &Range::new(Closed(min), Unbounded, unit),
+            &Range::new(Closed(min), bounds.hi, unit),
         );
         let step = self.check(
             &format!("{key}.step"),

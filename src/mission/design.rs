@@ -49,8 +49,8 @@ impl Validator<'_> {
         DesignSpace {
             payloads_kg: d.payloads_kg.clone(),
             microgravity_targets_s: d.microgravity_targets_s.clone(),
-            lengths_m: self.grid("design.length_m", &d.length_m, "m"),
-            diameters_m: self.grid("design.diameter_m", &d.diameter_m, "m"),
+            lengths_m: self.grid("design.length_m", &d.length_m, &r::SIZED_LENGTH_M),
+            diameters_m: self.grid("design.diameter_m", &d.diameter_m, &r::SIZED_DIAMETER_M),
             slenderness_min: smin,
             slenderness_max: smax,
             length_tolerance_m: self.check(

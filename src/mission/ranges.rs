@@ -200,6 +200,12 @@ pub const THRUST_N: Range = Range::open_closed(0.0, 1e8, "N");
 pub const BURN_TIME_S: Range = Range::open_closed(0.0, 1000.0, "s");
 
 // --- [design] ---
+/// A sized vehicle's length l (the grid's values and `fly --length`). The scaling laws are laws
+/// of sounding rockets; outside these bounds the geometry leaves the range of every
+/// aerodynamic method (issue 12: `fly -l 1e200` reached a NaN in the prediction).
+pub const SIZED_LENGTH_M: Range = Range::closed(0.5, 100.0, "m");
+/// A sized vehicle's diameter d (the grid's values and `fly --diameter`).
+pub const SIZED_DIAMETER_M: Range = Range::closed(0.01, 10.0, "m");
 /// Each payload m_U.
 pub const PAYLOAD_KG: Range = Range::closed(0.0, 1e5, "kg");
 /// Each microgravity target Delta T_mg.

@@ -64,18 +64,7 @@ impl SearchContext {
             &mission.guidance,
             mission.flight.clone(),
         )?;
-        let d = &mission.design;
-        let space = design::DesignSpace {
-            payloads_kg: d.payloads_kg.clone(),
-            microgravity_targets_s: d.microgravity_targets_s.clone(),
-            lengths_m: d.lengths_m.clone(),
-            diameters_m: d.diameters_m.clone(),
-            slenderness_min: d.slenderness_min,
-            slenderness_max: d.slenderness_max,
-            length_tolerance_m: d.length_tolerance_m,
-            diameter_tolerance_m: d.diameter_tolerance_m,
-            max_q_alpha_total_pa_deg: d.max_q_alpha_total_pa_deg,
-        };
+        let space = mission.design.clone();
         Ok(Self {
             problem: DesignProblem {
                 scenario,

@@ -90,9 +90,9 @@ impl Validator<'_> {
                     "a sized vehicle needs a [design] section (payloads, targets, the (l, d) grid)"
                         .into(),
                 );
-                DesignSpace::empty()
+                DesignSpace::default()
             }
-            (None, _) => DesignSpace::empty(),
+            (None, _) => DesignSpace::default(),
         };
         let guidance = f.guidance.as_ref().map(|g| self.guidance(g));
         let (aero_source, aero_axes) = self.aero(base_dir, f.aero.as_ref());

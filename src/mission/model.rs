@@ -76,45 +76,8 @@ pub enum LogSelection {
     All,
 }
 
-/// The design search.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DesignSpace {
-    /// m_U values, kg.
-    pub payloads_kg: Vec<f64>,
-    /// Delta T_mg targets, s.
-    pub microgravity_targets_s: Vec<f64>,
-    /// The l grid, m.
-    pub lengths_m: Vec<f64>,
-    /// The d grid, m.
-    pub diameters_m: Vec<f64>,
-    /// l/d lower bound (eq. 30).
-    pub slenderness_min: f64,
-    /// l/d upper bound (eq. 30).
-    pub slenderness_max: f64,
-    /// Precision of the refined optimum in l, m.
-    pub length_tolerance_m: f64,
-    /// Precision of the refined optimum in d, m.
-    pub diameter_tolerance_m: f64,
-    /// Structural limit on Q alpha_tot, Pa deg.
-    pub max_q_alpha_total_pa_deg: f64,
-}
-
-impl DesignSpace {
-    /// No design search (explicit vehicles).
-    pub fn empty() -> Self {
-        Self {
-            payloads_kg: Vec::new(),
-            microgravity_targets_s: Vec::new(),
-            lengths_m: Vec::new(),
-            diameters_m: Vec::new(),
-            slenderness_min: 5.0,
-            slenderness_max: 20.0,
-            length_tolerance_m: 0.005,
-            diameter_tolerance_m: 0.0005,
-            max_q_alpha_total_pa_deg: 150_000.0,
-        }
-    }
-}
+/// The design search: the design crate's own type (every default written once, there).
+pub use design::DesignSpace;
 
 /// Output settings.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,0 +1,77 @@
+//! Vehicles: the paper's (m_U = 50 kg, 10 min) optimum with a constant-thrust motor, its simple
+//! aerodynamics, and a vehicle that only coasts.
+
+use std::sync::Arc;
+
+use dynamics::earth::STANDARD_GRAVITY_M_S2;
+use dynamics::flight::{Motor, Vehicle};
+use dynamics::{AeroModel, Vacuum};
+
+use crate::models::SimpleAero;
+
+/// Length of the paper's (50 kg, 10 min) optimum, m (Table 5).
+pub const PAPER_LENGTH_M: f64 = 7.29;
+/// Diameter of the paper's (50 kg, 10 min) optimum, m (Table 5).
+pub const PAPER_DIAMETER_M: f64 = 0.36;
+
+/// The paper's (m_U = 50 kg, 10 min) optimum, l = 7.29 m, d = 0.36 m (Table 5), sized as
+/// READING.md items 4-5 read eq. (6)-(12): V_body = pi d^2/4 (0.83 l), m0 = C_m0 V_body + m_U +
+/// m_aux (C_m0 = 1092.3 kg/m^3, m_U = m_aux = 50 kg), m_p = 0.89 C_m0 V_body, T = 3 g0 m0,
+/// t_B = m_p Isp g0 / T, with Isp = `isp_s`. The ogive (m_U + m_aux = 100 kg) coasts.
+/// `aero` gives the (whole vehicle, ogive) models; `None` flies in vacuum.
+pub fn paper_rocket(isp_s: f64, aero: Option<(SimpleAero, SimpleAero)>) -> Vehicle {
+    let (l, d) = (PAPER_LENGTH_M, PAPER_DIAMETER_M);
+    let c_m0 = 1092.3;
+    let v_body = std::f64::consts::PI * d * d / 4.0 * (0.83 * l);
+    let m0 = c_m0 * v_body + 100.0;
+    let mp = 0.89 * c_m0 * v_body;
+    let thrust = 3.0 * STANDARD_GRAVITY_M_S2 * m0;
+    let t_b = mp * isp_s * STANDARD_GRAVITY_M_S2 / thrust;
+    let (powered, coast): (Arc<dyn AeroModel>, Arc<dyn AeroModel>) = match aero {
+        Some((p, c)) => (Arc::new(p), Arc::new(c)),
+        None => (Arc::new(Vacuum), Arc::new(Vacuum)),
+    };
+    Vehicle {
+        liftoff_mass_kg: m0,
+        motor: Motor::Constant {
+            thrust_n: thrust,
+            burn_time_s: t_b,
+            propellant_kg: mp,
+        },
+        coast_mass_kg: 100.0,
+        aero_powered: powered,
+        aero_coast: coast,
+    }
+}
+
+/// Simple aerodynamics of [`paper_rocket`]: the whole vehicle (C_D0 = 0.3, reference length
+/// l) and the ogive (C_D0 = 0.25, reference length l_ogive = 0.17 l), both on d = 0.36 m.
+pub fn paper_aero() -> (SimpleAero, SimpleAero) {
+    (
+        SimpleAero {
+            diameter_m: PAPER_DIAMETER_M,
+            length_m: PAPER_LENGTH_M,
+            cd0: 0.3,
+        },
+        SimpleAero {
+            diameter_m: PAPER_DIAMETER_M,
+            length_m: 0.17 * PAPER_LENGTH_M,
+            cd0: 0.25,
+        },
+    )
+}
+
+/// A vehicle that only coasts (no burn, no aerodynamics), of mass `mass_kg`.
+pub fn coaster(mass_kg: f64) -> Vehicle {
+    Vehicle {
+        liftoff_mass_kg: mass_kg,
+        motor: Motor::Constant {
+            thrust_n: 0.0,
+            burn_time_s: 0.0,
+            propellant_kg: 0.0,
+        },
+        coast_mass_kg: mass_kg,
+        aero_powered: Arc::new(Vacuum),
+        aero_coast: Arc::new(Vacuum),
+    }
+}

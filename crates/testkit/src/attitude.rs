@@ -6,9 +6,10 @@ use dynamics::frames::{Dcm, SphericalState, dcm_ecef_from_eci};
 use dynamics::{Earth, FixedInertialAttitude};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
-/// A body attitude (the DCM to the body axes BA from ECI) with x_B along `dir_eci` (any
-/// length); y_B = z_ECI x x_B normalised (x_ECI x x_B when `dir_eci` is within 26 deg of the
-/// z axis), z_B = x_B x y_B.
+/// A body attitude (the DCM to the body axes BA from ECI, frames as `docs/READING.md` item 13
+/// reads section 4.1) with x_B along `dir_eci` (any length); y_B = z_ECI x x_B normalised
+/// (x_ECI x x_B when `dir_eci` is within 26 deg of the z axis), z_B = x_B x y_B. The roll is the
+/// tests' choice (any fixed roll would do), not the paper's.
 pub fn attitude_along(dir_eci: &Vector3<f64>) -> Dcm {
     let x = dir_eci.normalize();
     let helper = if x.z.abs() < 0.9 {
@@ -26,7 +27,10 @@ pub fn attitude_along(dir_eci: &Vector3<f64>) -> Dcm {
 }
 
 /// A constant inertial attitude, x_B along the launch's initial velocity relative to the
-/// Earth (elevation and heading of `launch`) at the launch epoch, roll as [`attitude_along`].
+/// Earth (elevation and heading of `launch`, Table 4 for [`crate::launch::malindi`]) at the
+/// launch epoch, roll as [`attitude_along`]: the constant-attitude guidance of eq. (23) of
+/// `docs/pallone-pontani-teofilatto-2018.txt` with the default pitch and heading of
+/// `docs/READING.md` item 14, without the guidance crate.
 pub fn along_launch_direction(earth: &Earth, launch: &Launch) -> FixedInertialAttitude {
     let s = SphericalState {
         r_m: earth.radius_m + launch.altitude_m,

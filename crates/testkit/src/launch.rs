@@ -1,5 +1,6 @@
-//! The launch of the paper's Table 4 (Pallone, Pontani and Teofilatto 2018): Malindi (Kenya),
-//! r = R_E + 1 m, v_R = 8 m/s, gamma_R = 86 deg, zeta_R = 0 (east), READING.md item 12.
+//! The launch of the paper's Table 4 (Pallone, Pontani and Teofilatto 2018, the text in
+//! `docs/pallone-pontani-teofilatto-2018.txt`): Malindi (Kenya), r = R_E + 1 m, v_R = 8 m/s,
+//! gamma_R = 86 deg, zeta_R = 0 (east), read as `docs/READING.md` item 12 does.
 
 use dynamics::Epoch;
 use dynamics::flight::Launch;
@@ -17,8 +18,9 @@ pub const ELEVATION_DEG: f64 = 86.0;
 /// Launch heading zeta_R, deg (Table 4: east).
 pub const HEADING_DEG: f64 = 0.0;
 
-/// The launch epoch of the tests: 2026-03-20 09:00:00 UTC (any date works; this one is the
-/// March 2026 equinox).
+/// The launch epoch of the tests: 2026-03-20 09:00:00 UTC. The paper gives no epoch (the date
+/// and time are mission inputs, `docs/READING.md` item 16); this one is the tests' own choice,
+/// the day of the March 2026 equinox.
 pub fn epoch() -> Epoch {
     Epoch::from_utc(2026, 3, 20, 9, 0, 0.0).unwrap()
 }
@@ -29,7 +31,8 @@ pub fn malindi(elevation_deg: f64) -> Launch {
     malindi_at(epoch(), elevation_deg)
 }
 
-/// Table 4's launch at `epoch`, with the elevation `elevation_deg`.
+/// Table 4's launch at `epoch`, with the elevation `elevation_deg` (86 deg in the paper); the
+/// other values are the constants above.
 pub fn malindi_at(epoch: Epoch, elevation_deg: f64) -> Launch {
     Launch {
         epoch,

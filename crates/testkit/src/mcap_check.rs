@@ -1,7 +1,11 @@
 //! The MCAP read-back checker: reads a file written by `output::McapSink` (or `srocket run` /
 //! `srocket fly`) with the `mcap` crate's own reader and validates every message against the
 //! JSON schema stored in the file, with the `jsonschema` crate; the `foxglove.*` schemas must be
-//! byte-equal to the vendored files in `foxglove/schemas/` (the Foxglove SDK's JSON schemas).
+//! byte-equal to the vendored files in `foxglove/schemas/` (Foxglove's published JSON schemas,
+//! `@foxglove/schemas` 2.1.0, as `foxglove/schemas/README.md` says). What it expects of a file
+//! (zstd chunks, indexes, one attachment, the metadata records, the event texts) is what the
+//! `output` crate writes and the README's output guarantees promise; no value comes from the
+//! paper.
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
@@ -31,8 +35,8 @@ pub fn vendored_schemas_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../foxglove/schemas")
 }
 
-/// Nanoseconds of a Foxglove `{sec, nsec}` time; panics unless both are integers and
-/// nsec < 1e9.
+/// Nanoseconds of a Foxglove `{sec, nsec}` time (the `timestamp` of the schemas in
+/// `foxglove/schemas/`); panics unless both are integers and nsec < 1e9.
 pub fn time_ns(v: &Value) -> u64 {
     let sec = v["sec"]
         .as_u64()
@@ -44,7 +48,8 @@ pub fn time_ns(v: &Value) -> u64 {
     sec * 1_000_000_000 + nsec
 }
 
-/// The event name of an `/events` text `T+12.34 s burnout: altitude ...`.
+/// The event name of an `/events` text `T+12.34 s burnout: altitude ...` (the form the
+/// `output` crate writes; the names are `dynamics::flight::EventKind::label`).
 pub fn event_label(text: &str) -> &str {
     text.split_once(" s ")
         .and_then(|(_, rest)| rest.split_once(':'))

@@ -5,8 +5,11 @@ use dynamics::AeroModel;
 use dynamics::atmosphere::{Atmosphere, Properties};
 
 /// Isothermal exponential atmosphere: rho = 1.225 exp(-h / 7200 m) kg/m^3 (h clamped at
-/// -5 km), T = 250 K, p = rho R T with R = 287.053 J/(kg K), a = 317 m/s, mu = 1.6e-5 Pa s
-/// (a test stand-in for US76).
+/// -5 km), T = 250 K, p = rho R T with R = 287.053 J/(kg K), a = 317 m/s, mu = 1.6e-5 Pa s.
+/// A test stand-in for the US Standard Atmosphere 1976 that the paper's flights use
+/// (`docs/READING.md` item 10): 1.225 kg/m^3 and 287.053 J/(kg K) are US76's sea-level density
+/// and gas constant; the scale height, temperature, speed of sound and viscosity are the tests'
+/// round values, not a fit.
 #[derive(Debug, Clone, Copy)]
 pub struct ExponentialAtmosphere;
 
@@ -24,11 +27,13 @@ impl Atmosphere for ExponentialAtmosphere {
 }
 
 /// C_D = cd0 + 2 alpha_tot^2, C_L = 3 alpha, C_Q = -3 beta (angles in rad, alpha_tot^2 taken
-/// as alpha^2 + beta^2), on the body's cross-section; independent of Mach and Reynolds, never
-/// clamped.
+/// as alpha^2 + beta^2), on the body's cross-section pi d^2 / 4 (eq. 13 of
+/// `docs/pallone-pontani-teofilatto-2018.txt`, `docs/READING.md` item 6); independent of Mach
+/// and Reynolds, never clamped. `cd0` and the slopes 2 and 3 per rad are the tests' round
+/// values, not the paper's (its coefficients come from Missile DATCOM, section 3).
 #[derive(Debug, Clone, Copy)]
 pub struct SimpleAero {
-    /// Reference diameter, m (the reference area is pi d^2 / 4).
+    /// Reference diameter, m (the reference area is pi d^2 / 4, eq. 13).
     pub diameter_m: f64,
     /// Reference length, m.
     pub length_m: f64,

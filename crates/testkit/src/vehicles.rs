@@ -9,16 +9,21 @@ use dynamics::{AeroModel, Vacuum};
 
 use crate::models::SimpleAero;
 
-/// Length of the paper's (50 kg, 10 min) optimum, m (Table 5).
+/// Length of the paper's (50 kg, 10 min) optimum, m (Table 5 of
+/// `docs/pallone-pontani-teofilatto-2018.txt`; the table in `docs/READING.md`).
 pub const PAPER_LENGTH_M: f64 = 7.29;
-/// Diameter of the paper's (50 kg, 10 min) optimum, m (Table 5).
+/// Diameter of the paper's (50 kg, 10 min) optimum, m (Table 5 of
+/// `docs/pallone-pontani-teofilatto-2018.txt`; the table in `docs/READING.md`).
 pub const PAPER_DIAMETER_M: f64 = 0.36;
 
 /// The paper's (m_U = 50 kg, 10 min) optimum, l = 7.29 m, d = 0.36 m (Table 5), sized as
-/// READING.md items 4-5 read eq. (6)-(12): V_body = pi d^2/4 (0.83 l), m0 = C_m0 V_body + m_U +
-/// m_aux (C_m0 = 1092.3 kg/m^3, m_U = m_aux = 50 kg), m_p = 0.89 C_m0 V_body, T = 3 g0 m0,
-/// t_B = m_p Isp g0 / T, with Isp = `isp_s`. The ogive (m_U + m_aux = 100 kg) coasts.
-/// `aero` gives the (whole vehicle, ogive) models; `None` flies in vacuum.
+/// `docs/READING.md` items 4-5 read eq. (6)-(12) of `docs/pallone-pontani-teofilatto-2018.txt`:
+/// V_body = pi d^2/4 (0.83 l) (l_ogive = 0.17 l, item 2), m0 = C_m0 V_body + m_U + m_aux
+/// (C_m0 = 1092.3 kg/m^3 from section 2.4, m_U = 50 kg, m_aux = 50 kg from Table 2),
+/// m_p = 0.89 C_m0 V_body (eps = 0.11, eq. 8), T = 3 g0 m0 (n0 = 3, item 5), constant,
+/// t_B = m_p Isp g0 / T, with Isp = `isp_s` (the paper never states it, item 5). The ogive
+/// (m_U + m_aux = 100 kg) coasts. `aero` gives the (whole vehicle, ogive) models; `None` flies
+/// in vacuum.
 pub fn paper_rocket(isp_s: f64, aero: Option<(SimpleAero, SimpleAero)>) -> Vehicle {
     let (l, d) = (PAPER_LENGTH_M, PAPER_DIAMETER_M);
     let c_m0 = 1092.3;
@@ -45,7 +50,9 @@ pub fn paper_rocket(isp_s: f64, aero: Option<(SimpleAero, SimpleAero)>) -> Vehic
 }
 
 /// Simple aerodynamics of [`paper_rocket`]: the whole vehicle (C_D0 = 0.3, reference length
-/// l) and the ogive (C_D0 = 0.25, reference length l_ogive = 0.17 l), both on d = 0.36 m.
+/// l) and the ogive (C_D0 = 0.25, reference length l_ogive = 0.17 l, `docs/READING.md` item 2),
+/// both on d = 0.36 m (Table 5). The drag coefficients are the tests' round values (the paper
+/// takes its own from Missile DATCOM, `docs/READING.md` item 6).
 pub fn paper_aero() -> (SimpleAero, SimpleAero) {
     (
         SimpleAero {
@@ -61,7 +68,8 @@ pub fn paper_aero() -> (SimpleAero, SimpleAero) {
     )
 }
 
-/// A vehicle that only coasts (no burn, no aerodynamics), of mass `mass_kg`.
+/// A vehicle that only coasts (no burn, no aerodynamics), of mass `mass_kg`: no value of the
+/// paper, for the closed-form references (Kepler, the Jacobi integral).
 pub fn coaster(mass_kg: f64) -> Vehicle {
     Vehicle {
         liftoff_mass_kg: mass_kg,

@@ -1,14 +1,15 @@
 //! Whole flights: event location and ordering, sampling, vertical launch, motors, validation.
 
-mod common;
-
-use common::*;
 use dynamics::flight::{
     EventKind, Flight, FlightModel, Formulation, Launch, Motor, Recording, StopAt, ThrustCurve,
     Vehicle, fly,
 };
 use dynamics::frames::dcm_ecef_from_eci;
 use dynamics::{DynamicsError, Earth, FixedInertialAttitude};
+use testkit::attitude::{along_launch_direction, attitude_along};
+use testkit::launch::malindi;
+use testkit::models::ExponentialAtmosphere;
+use testkit::vehicles::{coaster, paper_aero, paper_rocket};
 
 fn paper_flight(recording: &Recording) -> Flight {
     let earth = Earth::SPHERICAL;

@@ -1,10 +1,11 @@
 //! Eq. (22) and the Cartesian ECEF form integrate the same trajectory where (22) is regular.
 
-mod common;
-
-use common::*;
 use dynamics::Earth;
 use dynamics::flight::{EventKind, FlightModel, Formulation, Recording, fly};
+use testkit::attitude::along_launch_direction;
+use testkit::launch::malindi;
+use testkit::models::ExponentialAtmosphere;
+use testkit::vehicles::{paper_aero, paper_rocket};
 
 /// Powered ascent and coast of the paper rocket (Isp 250 s, simple aerodynamics below 100 km,
 /// exponential atmosphere) launched at gamma_R = 80 deg so that gamma_R stays away from 90 deg

@@ -1,12 +1,13 @@
 //! Physical invariants and closed-form references: the Jacobi integral of the rotating frame
 //! and Kepler's two-body motion.
 
-mod common;
-
-use common::*;
 use dynamics::Earth;
 use dynamics::flight::{EventKind, FlightModel, Formulation, Launch, Recording, StopAt, fly};
 use std::f64::consts::PI;
+use testkit::attitude::along_launch_direction;
+use testkit::launch::malindi;
+use testkit::models::ExponentialAtmosphere;
+use testkit::vehicles::coaster;
 
 /// Jacobi integral of the rotating frame per unit mass, J/kg:
 /// v_R^2/2 - mu/r - omega^2 r^2 cos^2 La / 2 (conserved in vacuum without thrust).

@@ -1,11 +1,12 @@
 //! The ogive's descent through the atmosphere: past apogee it weathervanes (zero incidence,
 //! drag only), and the structural index Q alpha_tot is an ascent quantity.
 
-mod common;
-
-use common::*;
 use dynamics::Earth;
 use dynamics::flight::{EventKind, FlightModel, Recording, StopAt, fly};
+use testkit::attitude::along_launch_direction;
+use testkit::launch::malindi;
+use testkit::models::ExponentialAtmosphere;
+use testkit::vehicles::{paper_aero, paper_rocket};
 
 #[test]
 fn descent_below_the_ceiling_is_at_zero_incidence() {

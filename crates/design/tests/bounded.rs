@@ -2,19 +2,13 @@
 //! few ulp wide used to spin forever in the walk along the target contour).
 
 use design::{AeroSource, DesignProblem, DesignSpace, Evaluator, Outcome, Scenario};
-use dynamics::flight::{FlightModel, Launch};
+use dynamics::flight::FlightModel;
 use dynamics::{Earth, Epoch};
 
 fn problem(space: DesignSpace) -> DesignProblem {
-    let launch = Launch {
-        epoch: Epoch::from_utc(2026, 3, 20, 9, 25, 0.0).unwrap(),
-        latitude_rad: (-2.938f64).to_radians(),
-        longitude_rad: 40.213f64.to_radians(),
-        altitude_m: 1.0,
-        elevation_rad: 86f64.to_radians(),
-        heading_rad: 0.0,
-        speed_m_s: 8.0,
-    };
+    // Table 4's launch at the epoch of the shipped missions (missions/malindi_*.toml)
+    let launch =
+        testkit::launch::malindi_at(Epoch::from_utc(2026, 3, 20, 9, 25, 0.0).unwrap(), 86.0);
     DesignProblem {
         scenario: Scenario::new(
             Earth::SPHERICAL,

@@ -15,17 +15,9 @@ use nalgebra::Vector3;
 
 const BURN_S: f64 = 60.0;
 
+/// Table 4's launch (`docs/READING.md` item 12) at `epoch`.
 fn malindi(epoch: Epoch) -> Launch {
-    // Table 4 and READING.md item 12.
-    Launch {
-        epoch,
-        latitude_rad: (-2.938f64).to_radians(),
-        longitude_rad: 40.213f64.to_radians(),
-        altitude_m: 1.0,
-        elevation_rad: 86f64.to_radians(),
-        heading_rad: 0.0,
-        speed_m_s: 8.0,
-    }
+    testkit::launch::malindi_at(epoch, 86.0)
 }
 
 fn vehicle() -> Vehicle {

@@ -9,6 +9,7 @@ use mcap::{MessageStream, Summary};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use output::{FlightSink, McapOptions, McapSink, NonFinitePolicy, OutputError, write_mcap};
 use serde_json::Value;
+use testkit::mcap_check::{McapContents, check_mcap_bytes};
 
 fn written_file() -> (tempfile::TempDir, Vec<u8>, dynamics::flight::Flight) {
     let flight = common::synthetic_flight(2.0);
@@ -33,8 +34,16 @@ fn written_file() -> (tempfile::TempDir, Vec<u8>, dynamics::flight::Flight) {
     (dir, bytes, flight)
 }
 
-fn ns(v: &Value) -> u64 {
-    v["sec"].as_u64().unwrap() * 1_000_000_000 + v["nsec"].as_u64().unwrap()
+/// `bytes` read back and checked whole by `testkit::mcap_check::check_mcap_bytes`, `visit`
+/// seeing every message.
+fn check(bytes: &[u8], visit: &mut dyn FnMut(&str, u64, &Value)) -> McapContents {
+    check_mcap_bytes(
+        "synthetic_m50_10min.mcap",
+        bytes,
+        common::MISSION_TEXT,
+        common::MISSION_FILE_NAME,
+        visit,
+    )
 }
 
 #[test]
@@ -45,25 +54,12 @@ fn summary_compression_chunks_attachment_metadata() {
         flight.samples.len(),
         bytes.len()
     );
+    // zstd chunks with message indexes, statistics counting every message, the attachment (the
+    // mission file) and the metadata records: checked by check_mcap_bytes
+    let c = check(&bytes, &mut |_, _, _| {});
     let summary = Summary::read(&bytes)
         .unwrap()
         .expect("the file has a summary section");
-    assert!(!summary.chunk_indexes.is_empty(), "no chunk indexes");
-    for c in &summary.chunk_indexes {
-        assert_eq!(
-            c.compression, "zstd",
-            "chunk at {} is not zstd",
-            c.chunk_start_offset
-        );
-        assert!(
-            c.compressed_size < c.uncompressed_size,
-            "chunk did not compress: {c:?}"
-        );
-        assert!(
-            !c.message_index_offsets.is_empty(),
-            "chunk without message indexes"
-        );
-    }
     let stats = summary.stats.as_ref().expect("statistics record");
     let epoch_ns = common::epoch().unix_nanos();
     assert_eq!(
@@ -77,131 +73,63 @@ fn summary_compression_chunks_attachment_metadata() {
         "last log time is the impact"
     );
 
-    // attachment: the mission file
-    assert_eq!(summary.attachment_indexes.len(), 1);
-    let a = mcap::read::attachment(&bytes, &summary.attachment_indexes[0]).unwrap();
-    assert_eq!(a.name, "m50-10min.toml");
-    assert_eq!(a.media_type, "application/toml");
-    assert_eq!(&a.data[..], common::MISSION_TEXT.as_bytes());
-
     // metadata: the sizing and the run
-    let names: Vec<_> = summary
-        .metadata_indexes
-        .iter()
-        .map(|m| m.name.as_str())
-        .collect();
-    assert!(
-        names.contains(&"sizing") && names.contains(&"srocket"),
-        "metadata {names:?}"
-    );
-    let idx = summary
-        .metadata_indexes
-        .iter()
-        .find(|m| m.name == "sizing")
-        .unwrap();
-    let sizing = mcap::read::metadata(&bytes, idx).unwrap();
     let expected: BTreeMap<String, String> = common::sizing().into_iter().collect();
-    assert_eq!(sizing.metadata, expected);
-    let idx = summary
-        .metadata_indexes
-        .iter()
-        .find(|m| m.name == "srocket")
-        .unwrap();
-    let run = mcap::read::metadata(&bytes, idx).unwrap();
-    assert_eq!(run.metadata["guidance"], "sun-pointing");
-    assert_eq!(run.metadata["launch_epoch_utc"], "2026-03-20T09:00:00.000Z");
+    assert_eq!(c.sizing, expected);
+    assert!(!c.run.is_empty(), "no srocket metadata record");
+    assert_eq!(c.run["guidance"], "sun-pointing");
+    assert_eq!(c.run["launch_epoch_utc"], "2026-03-20T09:00:00.000Z");
 }
 
 #[test]
 fn every_message_validates_and_times_agree() {
     let (_dir, bytes, flight) = written_file();
     let epoch_ns = common::epoch().unix_nanos();
-    let mut validators: HashMap<u16, jsonschema::Validator> = HashMap::new();
-    let mut counts: BTreeMap<String, usize> = BTreeMap::new();
-    let mut last_log_time = 0u64;
     let mut scene_max_points = 0usize;
-    let mut events: Vec<(u64, String)> = vec![];
     let mut tf_at: HashMap<u64, Value> = HashMap::new();
-    let expected_schema = |topic: &str| match topic {
-        "/tf" | "/tf_static" => "foxglove.FrameTransform",
-        "/rocket/location" => "foxglove.LocationFix",
-        "/rocket/state" => "srocket.RocketState",
-        "/rocket/scene" => "foxglove.SceneUpdate",
-        "/events" => "foxglove.Log",
-        other => panic!("unexpected topic {other}"),
-    };
-    for m in MessageStream::new(&bytes).unwrap() {
-        let m = m.unwrap();
-        let topic = m.channel.topic.clone();
-        *counts.entry(topic.clone()).or_default() += 1;
-        assert!(
-            m.log_time >= last_log_time,
-            "{topic}: log time {} before previous {last_log_time}",
-            m.log_time
-        );
-        last_log_time = m.log_time;
-        assert_eq!(
-            m.publish_time, m.log_time,
-            "{topic}: publish_time != log_time"
-        );
-        assert_eq!(m.channel.message_encoding, "json");
-        let schema = m
-            .channel
-            .schema
-            .as_ref()
-            .expect("every channel has a schema");
-        assert_eq!(schema.encoding, "jsonschema");
-        assert_eq!(schema.name, expected_schema(&topic), "schema of {topic}");
-        let v = validators.entry(schema.id).or_insert_with(|| {
-            let s: Value = serde_json::from_slice(&schema.data).unwrap();
-            jsonschema::validator_for(&s).unwrap()
-        });
-        let msg: Value = serde_json::from_slice(&m.data).unwrap();
-        if let Err(e) = v.validate(&msg) {
-            panic!(
-                "{topic} message at {} does not match {}: {e}\n{msg}",
-                m.log_time, schema.name
-            );
-        }
-        // timestamps equal log times
-        match topic.as_str() {
-            "/rocket/scene" => {
-                for e in msg["entities"].as_array().unwrap() {
-                    assert_eq!(ns(&e["timestamp"]), m.log_time, "scene entity timestamp");
-                    for l in e["lines"].as_array().unwrap() {
-                        scene_max_points =
-                            scene_max_points.max(l["points"].as_array().unwrap().len());
-                    }
+    // every message valid against its schema, every timestamp (also the scene entities') equal
+    // to its log time: checked by check_mcap_bytes; what is particular to the topics here
+    let c = check(&bytes, &mut |topic, log_time, msg| match topic {
+        "/rocket/scene" => {
+            for e in msg["entities"].as_array().unwrap() {
+                for l in e["lines"].as_array().unwrap() {
+                    scene_max_points = scene_max_points.max(l["points"].as_array().unwrap().len());
                 }
             }
-            _ => assert_eq!(
-                ns(&msg["timestamp"]),
-                m.log_time,
-                "{topic} timestamp != log_time"
-            ),
         }
-        match topic.as_str() {
-            "/rocket/state" => {
-                let t = msg["t_s"].as_f64().unwrap();
-                assert_eq!(
-                    epoch_ns + (t * 1e9).round() as u64,
-                    m.log_time,
-                    "state t_s vs log time"
-                );
-                assert!(msg["phase"].is_i64() && msg["phase_name"].is_string());
-            }
-            "/events" => events.push((m.log_time, msg["message"].as_str().unwrap().to_string())),
-            "/tf" if msg["child_frame_id"] == "base_link" => {
-                tf_at.insert(m.log_time, msg);
-            }
-            "/tf_static" => {
-                assert_eq!(msg["parent_frame_id"], "earth");
-                assert_eq!(msg["child_frame_id"], "map");
-                assert_eq!(m.log_time, epoch_ns);
-            }
-            _ => {}
+        "/rocket/state" => {
+            let t = msg["t_s"].as_f64().unwrap();
+            assert_eq!(
+                epoch_ns + (t * 1e9).round() as u64,
+                log_time,
+                "state t_s vs log time"
+            );
+            assert!(msg["phase"].is_i64() && msg["phase_name"].is_string());
         }
-    }
+        "/tf" if msg["child_frame_id"] == "base_link" => {
+            tf_at.insert(log_time, msg.clone());
+        }
+        "/tf_static" => {
+            assert_eq!(msg["parent_frame_id"], "earth");
+            assert_eq!(msg["child_frame_id"], "map");
+            assert_eq!(log_time, epoch_ns);
+        }
+        _ => {}
+    });
+    let schemas: BTreeMap<String, String> = [
+        ("/tf", "foxglove.FrameTransform"),
+        ("/tf_static", "foxglove.FrameTransform"),
+        ("/rocket/location", "foxglove.LocationFix"),
+        ("/rocket/state", "srocket.RocketState"),
+        ("/rocket/scene", "foxglove.SceneUpdate"),
+        ("/events", "foxglove.Log"),
+    ]
+    .into_iter()
+    .map(|(t, s)| (t.to_string(), s.to_string()))
+    .collect();
+    assert_eq!(c.channels, schemas, "topics and their schemas");
+    let counts = &c.counts;
+    let events = &c.events;
     println!("messages per topic: {counts:?}");
     let n_states = flight.samples.len() + flight.events.len();
     assert_eq!(counts["/rocket/state"], n_states);
@@ -222,7 +150,7 @@ fn every_message_validates_and_times_agree() {
     );
 
     // each event's log message sits at its located time and reads well
-    for (e, (t, text)) in flight.events.iter().zip(&events) {
+    for (e, (t, text)) in flight.events.iter().zip(events) {
         assert_eq!(*t, epoch_ns + (e.sample.t_s * 1e9).round() as u64);
         assert!(
             text.contains(e.kind.label()),

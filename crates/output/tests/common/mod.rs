@@ -11,6 +11,7 @@ use dynamics::ode::Stats;
 use nalgebra::{UnitQuaternion, Vector3};
 use output::geo::SiteFrame;
 use output::{FlightRecord, LaunchSite};
+use testkit::launch;
 
 pub const RADIUS_M: f64 = 6_378_137.0;
 pub const BURN_S: f64 = 60.0;
@@ -18,16 +19,18 @@ pub const A_UP_M_S2: f64 = 40.0;
 pub const G_M_S2: f64 = 9.81;
 pub const HORIZONTAL_RATIO: f64 = 0.08;
 
+/// The Malindi launch site of the paper's Table 4 (`docs/READING.md` item 12).
 pub fn site() -> LaunchSite {
     LaunchSite {
-        latitude_rad: (-2.938_f64).to_radians(),
-        longitude_rad: 40.213_f64.to_radians(),
-        altitude_m: 1.0,
+        latitude_rad: launch::LATITUDE_DEG.to_radians(),
+        longitude_rad: launch::LONGITUDE_DEG.to_radians(),
+        altitude_m: launch::ALTITUDE_M,
     }
 }
 
+/// The tests' launch epoch, 2026-03-20 09:00 UTC.
 pub fn epoch() -> Epoch {
-    Epoch::from_utc(2026, 3, 20, 9, 0, 0.0).unwrap()
+    launch::epoch()
 }
 
 /// Position and velocity in the site's ENU frame at time t.
@@ -207,6 +210,8 @@ pub fn synthetic_flight(dt: f64) -> Flight {
 }
 
 pub const MISSION_TEXT: &str = "schema_version = 1\n[payload]\nmass_kg = 50\n";
+/// The name the record gives its mission file (the MCAP attachment's name).
+pub const MISSION_FILE_NAME: &str = "m50-10min.toml";
 
 pub fn sizing() -> Vec<(String, String)> {
     vec![
@@ -225,7 +230,7 @@ pub fn record<'a>(flight: &'a Flight, sizing: &'a [(String, String)]) -> FlightR
         epoch: epoch(),
         site: site(),
         mission_text: MISSION_TEXT,
-        mission_file_name: "m50-10min.toml",
+        mission_file_name: MISSION_FILE_NAME,
         sizing,
         outline: output::VehicleOutline {
             length_m: 7.29,

@@ -13,6 +13,7 @@ use std::process::{Command, Stdio};
 
 use cli_support::{Ran, entries, mission, srocket};
 use srocket::staging::{MARKER, Staging};
+use testkit::mcap_check::check_mcap_bytes;
 
 /// `srocket fly malindi_sun.toml` for the paper's 50 kg optimum, into `out`.
 fn fly_into(cwd: &Path, out: &Path) -> Ran {
@@ -505,50 +506,50 @@ fn verify_the_mcap_model_of_an_explicit_vehicle_has_its_real_nose() {
         .map(|e| e.unwrap().path())
         .find(|p| p.extension().is_some_and(|e| e == "mcap"))
         .expect("an MCAP log");
+    // read back and validated whole; the scene's rocket model checked message by message
+    let text = std::fs::read_to_string(&m).unwrap();
     let bytes = std::fs::read(&mcap).unwrap();
-    let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
-    let meta = summary
-        .metadata_indexes
-        .iter()
-        .map(|i| mcap::read::metadata(&bytes, i).unwrap())
-        .find(|m| m.name == "srocket")
-        .expect("srocket metadata");
-    assert_eq!(meta.metadata["vehicle_nose_length_m"], NOSE_M.to_string());
-    assert_eq!(meta.metadata["vehicle_length_m"], LENGTH_M.to_string());
     let mut checked = 0;
-    for msg in mcap::MessageStream::new(&bytes).unwrap() {
-        let msg = msg.unwrap();
-        if msg.channel.topic != "/rocket/scene" {
-            continue;
-        }
-        let scene: serde_json::Value = serde_json::from_slice(&msg.data).unwrap();
-        for e in scene["entities"].as_array().unwrap() {
-            if e["id"] != "rocket" {
-                continue;
+    let c = check_mcap_bytes(
+        &mcap.display().to_string(),
+        &bytes,
+        &text,
+        "explicit.toml",
+        &mut |topic, _, scene| {
+            if topic != "/rocket/scene" {
+                return;
             }
-            let cylinders = e["cylinders"].as_array().unwrap();
-            let nose = cylinders
-                .iter()
-                .find(|c| c["top_scale"] == 0.0)
-                .expect("the nose cone");
-            let nose_m = nose["size"]["z"].as_f64().unwrap() / SCALE;
-            assert!(
-                (nose_m - NOSE_M).abs() < 1e-9,
-                "scene nose {nose_m} m, the geometry's {NOSE_M} m (0.17 l would be {} m)",
-                0.17 * LENGTH_M
-            );
-            let total_m: f64 = cylinders
-                .iter()
-                .map(|c| c["size"]["z"].as_f64().unwrap())
-                .sum::<f64>()
-                / SCALE;
-            assert!(
-                cylinders.len() == 1 || (total_m - LENGTH_M).abs() < 1e-9,
-                "scene length {total_m} m, the geometry's {LENGTH_M} m"
-            );
-            checked += 1;
-        }
-    }
+            for e in scene["entities"].as_array().unwrap() {
+                if e["id"] != "rocket" {
+                    continue;
+                }
+                let cylinders = e["cylinders"].as_array().unwrap();
+                let nose = cylinders
+                    .iter()
+                    .find(|c| c["top_scale"] == 0.0)
+                    .expect("the nose cone");
+                let nose_m = nose["size"]["z"].as_f64().unwrap() / SCALE;
+                assert!(
+                    (nose_m - NOSE_M).abs() < 1e-9,
+                    "scene nose {nose_m} m, the geometry's {NOSE_M} m (0.17 l would be {} m)",
+                    0.17 * LENGTH_M
+                );
+                let total_m: f64 = cylinders
+                    .iter()
+                    .map(|c| c["size"]["z"].as_f64().unwrap())
+                    .sum::<f64>()
+                    / SCALE;
+                assert!(
+                    cylinders.len() == 1 || (total_m - LENGTH_M).abs() < 1e-9,
+                    "scene length {total_m} m, the geometry's {LENGTH_M} m"
+                );
+                checked += 1;
+            }
+        },
+    );
+    assert!(!c.run.is_empty(), "srocket metadata");
+    assert_eq!(c.run["vehicle_nose_length_m"], NOSE_M.to_string());
+    assert_eq!(c.run["vehicle_length_m"], LENGTH_M.to_string());
     assert!(checked > 0, "no rocket entity in /rocket/scene");
 }
 

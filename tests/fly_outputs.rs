@@ -7,8 +7,9 @@ mod cli_support;
 
 use std::path::Path;
 
-use cli_support::{Ran, check_mcap, entries, event_label, mission, srocket, unix_ns};
+use cli_support::{Ran, entries, mission, srocket, unix_ns};
 use serde_json::Value;
+use testkit::mcap_check::{McapContents, check_mcap, event_label};
 
 /// The events of a flight to impact, in order (dynamics::flight::EventKind::label).
 const EVENTS: [&str; 7] = [
@@ -64,7 +65,7 @@ fn read_json(path: &Path) -> Value {
 }
 
 /// Checks the flight's files in `dir` and returns (summary.json, MCAP contents).
-fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, cli_support::McapContents) {
+fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, McapContents) {
     assert_eq!(
         entries(dir),
         [

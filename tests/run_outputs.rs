@@ -8,8 +8,9 @@ mod cli_support;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use cli_support::{Ran, check_mcap, entries, event_label, mission, srocket};
+use cli_support::{Ran, entries, mission, srocket};
 use serde_json::Value;
+use testkit::mcap_check::{check_mcap, event_label};
 
 /// The events of a flight to impact, in order (dynamics::flight::EventKind::label).
 const EVENTS: [&str; 7] = [

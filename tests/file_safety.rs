@@ -11,7 +11,7 @@ mod cli_support;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-use cli_support::{Ran, entries, mission, srocket};
+use cli_support::{Ran, entries, mission, small_mission, srocket};
 use srocket::staging::{MARKER, Staging};
 use testkit::mcap_check::check_mcap_bytes;
 
@@ -79,28 +79,6 @@ fn assert_refused(r: &Ran, needle: &str, what: &str) {
         "{what}: stderr should say `{needle}`:\n{}",
         r.stderr
     );
-}
-
-/// A copy of malindi_radial.toml with a 2 x 2 grid writing into `output_dir`.
-fn small_mission(dir: &Path, output_dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(mission("malindi_radial.toml")).unwrap();
-    let lines: Vec<String> = text
-        .lines()
-        .map(|l| {
-            if l.starts_with("length_m = ") {
-                "length_m = { min = 7.0, max = 8.0, step = 1.0 }".to_string()
-            } else if l.starts_with("diameter_m = ") {
-                "diameter_m = { min = 0.35, max = 0.40, step = 0.05 }".to_string()
-            } else if l.starts_with("directory = ") {
-                format!("directory = {:?}", output_dir.to_str().unwrap())
-            } else {
-                l.to_string()
-            }
-        })
-        .collect();
-    let path = dir.join("small.toml");
-    std::fs::write(&path, lines.join("\n") + "\n").unwrap();
-    path
 }
 
 #[test]

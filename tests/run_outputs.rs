@@ -6,9 +6,9 @@
 mod cli_support;
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use cli_support::{Ran, entries, mission, srocket};
+use cli_support::{Ran, entries, mission, small_mission, srocket};
 use serde_json::Value;
 use testkit::mcap_check::{check_mcap, event_label};
 
@@ -432,34 +432,6 @@ fn a_run_writes_every_output_and_a_rerun_replaces_them_as_a_whole() {
     assert_eq!(a.name, second, "{any_mcap} after the re-run");
     no_staging_leftovers(tmp.path());
     assert_eq!(entries(tmp.path()), ["again", "out"]);
-}
-
-/// A copy of malindi_radial.toml with a 2 x 2 grid and the output directory `output_dir`:
-/// quick to search.
-fn small_mission(dir: &Path, output_dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(mission("malindi_radial.toml")).unwrap();
-    let mut replaced = 0;
-    let lines: Vec<String> = text
-        .lines()
-        .map(|l| {
-            let new = if l.starts_with("length_m = ") {
-                "length_m = { min = 7.0, max = 8.0, step = 1.0 }".to_string()
-            } else if l.starts_with("diameter_m = ") {
-                "diameter_m = { min = 0.35, max = 0.40, step = 0.05 }".to_string()
-            } else if l.starts_with("directory = ") {
-                let p = output_dir.to_str().unwrap().replace('\\', "\\\\");
-                format!("directory = \"{p}\"")
-            } else {
-                return l.to_string();
-            };
-            replaced += 1;
-            new
-        })
-        .collect();
-    assert_eq!(replaced, 3, "malindi_radial.toml changed shape");
-    let path = dir.join("small.toml");
-    std::fs::write(&path, lines.join("\n") + "\n").unwrap();
-    path
 }
 
 #[test]

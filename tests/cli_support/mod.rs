@@ -17,6 +17,34 @@ pub fn mission(name: &str) -> PathBuf {
     repo().join("missions").join(name)
 }
 
+/// A copy of malindi_radial.toml with a 2 x 2 grid and the output directory `output_dir`, as
+/// `small.toml` in `dir`: quick to search.
+pub fn small_mission(dir: &Path, output_dir: &Path) -> PathBuf {
+    let text = std::fs::read_to_string(mission("malindi_radial.toml")).unwrap();
+    let mut replaced = 0;
+    let lines: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let new = if l.starts_with("length_m = ") {
+                "length_m = { min = 7.0, max = 8.0, step = 1.0 }".to_string()
+            } else if l.starts_with("diameter_m = ") {
+                "diameter_m = { min = 0.35, max = 0.40, step = 0.05 }".to_string()
+            } else if l.starts_with("directory = ") {
+                let p = output_dir.to_str().unwrap().replace('\\', "\\\\");
+                format!("directory = \"{p}\"")
+            } else {
+                return l.to_string();
+            };
+            replaced += 1;
+            new
+        })
+        .collect();
+    assert_eq!(replaced, 3, "malindi_radial.toml changed shape");
+    let path = dir.join("small.toml");
+    std::fs::write(&path, lines.join("\n") + "\n").unwrap();
+    path
+}
+
 /// What one run of the binary did.
 #[derive(Debug)]
 pub struct Ran {

@@ -213,8 +213,15 @@ fn regress_check_cost_is_linear_in_the_number_of_problems() {
     let started = Instant::now();
     let e = Mission::from_toml(Path::new("many.toml"), &text).unwrap_err();
     let s = started.elapsed().as_secs_f64();
-    assert_eq!(e.problems.len(), 8000);
-    let last = e.problems.last().unwrap();
+    // one problem per payload, and the grid of 351 cells x 8000 payloads over the flight cap
+    let payloads: Vec<_> = e
+        .problems
+        .iter()
+        .filter(|p| p.key.starts_with("design.payloads_kg["))
+        .collect();
+    assert_eq!(payloads.len(), 8000);
+    assert_eq!(e.problems.len(), 8001, "{:?}", e.problems.last());
+    let last = payloads.last().unwrap();
     assert_eq!(last.key, "design.payloads_kg[7999]");
     let first = text.lines().position(|l| l == "  -1.0,").unwrap() + 1;
     assert_eq!(last.line, Some(first + 7999));
@@ -254,6 +261,34 @@ fn regress_absurd_sizes_are_refused_with_their_range() {
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("`design.length_m.max`") && err.contains("<= 100 m"),
+        "{err}"
+    );
+}
+
+/// A grid of 2000 lengths x 2000 diameters (each axis under its own cap of 2000 values) is four
+/// million flights per payload: refused by `check` at the grid, naming the keys to change.
+#[test]
+fn regress_the_total_grid_size_is_capped() {
+    let tmp = tempfile::tempdir().unwrap();
+    let radial = repo().join("missions/malindi_radial.toml");
+    let text = std::fs::read_to_string(&radial)
+        .unwrap()
+        .replace(
+            "length_m = { min = 3.0, max = 15.0, step = 1.0 }",
+            "length_m = { min = 3.0, max = 15.0, step = 0.0061 }",
+        )
+        .replace(
+            "diameter_m = { min = 0.20, max = 1.50, step = 0.05 }",
+            "diameter_m = { min = 0.20, max = 1.50, step = 0.00066 }",
+        );
+    let file = tmp.path().join("huge_grid.toml");
+    std::fs::write(&file, text).unwrap();
+    let (code, err) = srocket(tmp.path(), &["check", file.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("`design.length_m`")
+            && err.contains("flights; allowed: at most 100000")
+            && err.contains("design.diameter_m.step"),
         "{err}"
     );
 }

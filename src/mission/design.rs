@@ -46,11 +46,26 @@ impl Validator<'_> {
                 "",
             ),
         );
+        let lengths_m = self.grid("design.length_m", &d.length_m, &r::SIZED_LENGTH_M);
+        let diameters_m = self.grid("design.diameter_m", &d.diameter_m, &r::SIZED_DIAMETER_M);
+        let flights = lengths_m.len() * diameters_m.len() * d.payloads_kg.len();
+        if flights > r::MAX_GRID_FLIGHTS {
+            self.problem(
+                "design.length_m",
+                format!(
+                    "the grid is {} lengths x {} diameters x {} payloads = {flights} flights; allowed: at most {} (a larger `design.length_m.step` or `design.diameter_m.step`, or fewer `design.payloads_kg`)",
+                    lengths_m.len(),
+                    diameters_m.len(),
+                    d.payloads_kg.len(),
+                    r::MAX_GRID_FLIGHTS
+                ),
+            );
+        }
         DesignSpace {
             payloads_kg: d.payloads_kg.clone(),
             microgravity_targets_s: d.microgravity_targets_s.clone(),
-            lengths_m: self.grid("design.length_m", &d.length_m, &r::SIZED_LENGTH_M),
-            diameters_m: self.grid("design.diameter_m", &d.diameter_m, &r::SIZED_DIAMETER_M),
+            lengths_m,
+            diameters_m,
             slenderness_min: smin,
             slenderness_max: smax,
             length_tolerance_m: self.check(

@@ -222,6 +222,9 @@ pub const DIAMETER_TOLERANCE_M: Range = Range::open_closed(0.0, 0.05, "m");
 pub const MAX_Q_ALPHA_TOTAL_PA_DEG: Range = Range::above(0.0, "Pa deg");
 /// Most values in one grid axis.
 pub const MAX_GRID_VALUES: usize = 2000;
+/// Most flights of one sweep (lengths x diameters x payloads): about 100 times the paper's 1053,
+/// some minutes on a laptop (issue 12: a grid step of 1e-19 overflowed the point count).
+pub const MAX_GRID_FLIGHTS: usize = 100_000;
 
 // --- [aero] ---
 /// Mach axis.

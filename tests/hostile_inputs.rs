@@ -292,3 +292,25 @@ fn regress_the_total_grid_size_is_capped() {
         "{err}"
     );
 }
+
+/// A sun-pointing launch in the year 3000, past the sun ephemeris' Delta T estimates: on
+/// 75d3460 `check` said ok and `fly` failed with exit 1; now `check` refuses it at the epoch.
+#[test]
+fn regress_a_sun_pointing_epoch_the_ephemeris_cannot_serve_is_refused_by_check() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sun = repo().join("missions/malindi_sun.toml");
+    let text = std::fs::read_to_string(&sun).unwrap();
+    let late = text.replace(
+        "epoch = 2026-03-20T09:25:00Z",
+        "epoch = 3000-03-20T09:25:00Z",
+    );
+    assert_ne!(late, text, "the sun mission's epoch line moved");
+    let file = tmp.path().join("sun3000.toml");
+    std::fs::write(&file, late).unwrap();
+    let (code, err) = srocket(tmp.path(), &["check", file.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("sun3000.toml:19:9: `launch.epoch`") && err.contains("ephemeris"),
+        "{err}"
+    );
+}

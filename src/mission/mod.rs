@@ -95,6 +95,21 @@ impl Validator<'_> {
             (None, _) => DesignSpace::default(),
         };
         let guidance = f.guidance.as_ref().map(|g| self.guidance(g));
+        if let (Some(guidance::GuidanceSpec::SunPointing(_)), Some(l)) = (&guidance, &launch) {
+            // The law's own ephemeris decides which epochs it can serve (issue 12: year 3000
+            // passed check and failed fly).
+            if let Err(guidance::GuidanceError::SunEphemeris { reason, .. }) =
+                guidance::sun_equatorial(&l.epoch)
+            {
+                self.problem(
+                    "launch.epoch",
+                    format!(
+                        "{}: the sun-pointing law needs the sun's position then, and its ephemeris cannot give it ({reason})",
+                        l.epoch.to_iso8601()
+                    ),
+                );
+            }
+        }
         let (aero_source, aero_axes) = self.aero(base_dir, f.aero.as_ref());
         let flight = self.flight_model(
             f.flight.as_ref().unwrap_or(&FlightFile::default()),

@@ -314,3 +314,31 @@ fn regress_a_sun_pointing_epoch_the_ephemeris_cannot_serve_is_refused_by_check()
         "{err}"
     );
 }
+
+/// An output file in a directory that does not exist: the OS error is said once (on 75d3460
+/// it was printed twice, once by the message and once by its cause), with the path.
+#[test]
+fn regress_an_os_error_is_said_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let missing = tmp.path().join("no/such/dir/table.csv");
+    let (code, err) = srocket(
+        tmp.path(),
+        &[
+            "aero",
+            repo().join("missions/malindi_sun.toml").to_str().unwrap(),
+            "-l",
+            "7.29",
+            "-d",
+            "0.3645",
+            "--csv",
+            missing.to_str().unwrap(),
+        ],
+    );
+    assert_ne!(code, Some(0), "{err}");
+    assert_eq!(
+        err.matches("No such file or directory").count(),
+        1,
+        "the OS error once:\n{err}"
+    );
+    assert!(err.contains("no/such/dir"), "the path is named:\n{err}");
+}

@@ -2,11 +2,13 @@
 
 use std::path::PathBuf;
 
-/// Errors of the output crate. Every I/O variant names the file.
+/// Errors of the output crate. Every I/O variant names the file; its message does not repeat
+/// the cause, which is its `source()` (print the chain, as anyhow's `{:#}` does, to see both;
+/// issue 12: the OS error was printed twice).
 #[derive(Debug, thiserror::Error)]
 pub enum OutputError {
     /// Creating, writing, flushing or renaming a file failed.
-    #[error("I/O error on {path}: {source}")]
+    #[error("I/O error on {path}")]
     Io {
         /// The file (or, for a temporary file, its directory).
         path: PathBuf,
@@ -26,7 +28,7 @@ pub enum OutputError {
         found: &'static str,
     },
     /// The MCAP writer failed.
-    #[error("MCAP error writing {path}: {source}")]
+    #[error("MCAP error writing {path}")]
     Mcap {
         /// The target file.
         path: PathBuf,
@@ -71,7 +73,7 @@ pub enum OutputError {
         detail: String,
     },
     /// Serializing a message to JSON failed.
-    #[error("JSON serialization of a `{topic}` message failed: {source}")]
+    #[error("JSON serialization of a `{topic}` message failed")]
     Json {
         /// Topic of the message.
         topic: String,

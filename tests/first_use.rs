@@ -148,3 +148,53 @@ fn an_elevation_typed_in_radians_is_refused() {
     );
     assert!(!out.exists(), "nothing written for a refused flight");
 }
+
+fn check(dir: &Path, mission: &Path) -> Ran {
+    srocket(dir, &["check".as_ref(), mission.as_os_str()])
+}
+
+/// Liftoff 150 kg, propellant 80 kg, coast 60 kg: on 63ca8f0 `check` said ok and 10 kg vanished
+/// at burnout.
+#[test]
+fn masses_that_do_not_add_up_are_refused_at_the_coast_mass() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| {
+        let e = t
+            .replace("liftoff_kg = 110.0", "liftoff_kg = 150.0")
+            .replace("propellant_kg = 42.0", "propellant_kg = 80.0")
+            .replace("coast_kg = 68.0", "coast_kg = 60.0");
+        assert_eq!(
+            e.matches("= 150.0").count(),
+            1,
+            "the demo mission's masses moved"
+        );
+        e
+    });
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with masses that do not add up");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let line = 1 + text
+        .lines()
+        .position(|l| l.starts_with("coast_kg"))
+        .unwrap();
+    let place = format!("mission.toml:{line}:12: `vehicle.explicit.mass.coast_kg`: 60 kg");
+    let e = &ran.stderr;
+    for part in [
+        place.as_str(),
+        "150 - 80 = 70 kg",
+        "differ by 10 kg",
+        "<= 1e-6 x liftoff_kg = 0.00015 kg",
+        "give coast_kg = 70",
+    ] {
+        assert!(e.contains(part), "stderr lacks `{part}`:\n{e}");
+    }
+
+    // the demo's masses (110 - 42 = 68 kg, whose propellant matches its motor file) pass to
+    // within the tolerance, 1.1e-4 kg
+    let close = text
+        .replace("liftoff_kg = 150.0", "liftoff_kg = 110.0")
+        .replace("propellant_kg = 80.0", "propellant_kg = 42.0")
+        .replace("coast_kg = 60.0", "coast_kg = 67.9999");
+    std::fs::write(&file, close).unwrap();
+    check(tmp.path(), &file).expect_code(0, "srocket check with 110 - 42 - 67.9999 kg");
+}

@@ -194,6 +194,9 @@ pub const FIN_SPAN_M: Range = Range::open_closed(0.0, 20.0, "m");
 pub const LE_SWEEP_DEG: Range = Range::closed(0.0, 80.0, "deg");
 /// Liftoff mass.
 pub const LIFTOFF_KG: Range = Range::open_closed(0.0, 1e7, "kg");
+/// How closely `liftoff_kg - propellant_kg` must equal `coast_kg`, relative to the liftoff
+/// mass (an explicit vehicle separates nothing at burnout).
+pub const MASS_BALANCE_RELATIVE: f64 = 1e-6;
 /// Constant thrust.
 pub const THRUST_N: Range = Range::open_closed(0.0, 1e8, "N");
 /// Burn time.

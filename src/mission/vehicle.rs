@@ -190,6 +190,7 @@ impl Validator<'_> {
             m.coast_kg,
             &Range::open_closed(0.0, liftoff - prop, "kg"),
         );
+        self.mass_balance(k, liftoff, prop, coast);
         let motor = match &e.motor {
             MotorFile::Constant {
                 thrust_n,
@@ -236,6 +237,38 @@ impl Validator<'_> {
             coast_kg: coast,
             motor,
         }
+    }
+
+    /// An explicit vehicle has no separation: what coasts is what is left when the propellant
+    /// has burnt, `coast = liftoff - propellant` to [`r::MASS_BALANCE_RELATIVE`] of the liftoff
+    /// mass (issue 18: 150 - 80 = 70 kg with a coast mass of 60 kg passed `check`, and 10 kg
+    /// vanished at burnout). Checked only when the three are otherwise in range.
+    fn mass_balance(&mut self, k: &str, liftoff: f64, prop: f64, coast: f64) {
+        let in_range = r::LIFTOFF_KG.contains(liftoff)
+            && Range::open(0.0, liftoff, "kg").contains(prop)
+            && Range::open_closed(0.0, liftoff - prop, "kg").contains(coast);
+        let left = liftoff - prop;
+        let tolerance = r::MASS_BALANCE_RELATIVE * liftoff;
+        if !in_range || (left - coast).abs() <= tolerance {
+            return;
+        }
+        self.problem(
+            &format!("{k}.mass.coast_kg"),
+            format!(
+                "{} kg, but liftoff_kg - propellant_kg = {} - {} = {} kg: the masses differ by \
+                 {} kg, which would vanish at burnout (an explicit vehicle separates nothing); \
+                 allowed: |liftoff_kg - propellant_kg - coast_kg| <= {:e} x liftoff_kg = {} kg; \
+                 give coast_kg = {}",
+                Short(coast),
+                Short(liftoff),
+                Short(prop),
+                Short(left),
+                Short(left - coast),
+                r::MASS_BALANCE_RELATIVE,
+                Short(tolerance),
+                Short(left),
+            ),
+        );
     }
 
     /// One `[[vehicle.explicit.fins]]` on a body of `total_m`.

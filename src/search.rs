@@ -26,6 +26,8 @@ pub struct SearchContext {
     pub problem: DesignProblem,
     /// The explicit vehicle's motor (read from its file once).
     pub motor: Option<Motor>,
+    /// The header of the explicit vehicle's `.eng` file.
+    pub motor_file: Option<crate::mission::MotorFileHeader>,
     /// The supersonic wave drag of blunt-tipped noses, shared by every configuration (also
     /// inside `problem`).
     pub nose_flow: Arc<aero::EulerNoseDrag>,
@@ -73,6 +75,7 @@ impl SearchContext {
                 aero,
             },
             motor: resolved.motor,
+            motor_file: resolved.motor_file,
             nose_flow,
             mission,
         })

@@ -149,6 +149,17 @@ fn an_elevation_typed_in_radians_is_refused() {
     assert!(!out.exists(), "nothing written for a refused flight");
 }
 
+/// `text` with every run of spaces made one space.
+fn squeeze(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if !(c == ' ' && out.ends_with(' ')) {
+            out.push(c);
+        }
+    }
+    out
+}
+
 fn check(dir: &Path, mission: &Path) -> Ran {
     srocket(dir, &["check".as_ref(), mission.as_os_str()])
 }
@@ -197,4 +208,94 @@ fn masses_that_do_not_add_up_are_refused_at_the_coast_mass() {
         .replace("coast_kg = 60.0", "coast_kg = 67.9999");
     std::fs::write(&file, close).unwrap();
     check(tmp.path(), &file).expect_code(0, "srocket check with 110 - 42 - 67.9999 kg");
+}
+
+/// `fly` prints the motor: total impulse, average and peak thrust, burn time, liftoff
+/// thrust/weight, the implied specific impulse and the `.eng` header's masses beside the
+/// vehicle's; the demo motor (57245 N s from 42 kg: 139 s) raises no warning.
+#[test]
+fn fly_prints_the_motor_summary() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| t);
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(0, "srocket fly demo");
+    // the columns' widths aside
+    let o = squeeze(&ran.stdout);
+    let g0 = 9.80665;
+    for part in [
+        "Motor\n".to_string(),
+        "total impulse 57245 N s".to_string(),
+        "burn time 8.60 s".to_string(),
+        format!("average thrust {:.1} N", 57245.0 / 8.6),
+        "peak thrust 7800.0 N".to_string(),
+        format!(
+            "liftoff thrust/weight {:.2} (6500.0 N at 0.05 s / weight {:.1} N)",
+            6500.0 / (110.0 * g0),
+            110.0 * g0
+        ),
+        format!(
+            "implied specific impulse I/(m_p g0) {:.1} s (propellant 42 kg)",
+            57245.0 / (42.0 * g0)
+        ),
+        "(SR-M1, srocket-example): propellant 42 kg, loaded 61 kg; vehicle: liftoff 110 kg, \
+         propellant 42 kg, coast 68 kg"
+            .to_string(),
+    ] {
+        assert!(o.contains(&part), "stdout lacks `{part}`:\n{o}");
+    }
+    assert!(!ran.stderr.contains("warning"), "{}", ran.stderr);
+}
+
+/// The team's hand-written `.eng` implied 306 s, more than a solid motor delivers; its header
+/// said a loaded motor heavier than the rocket. Both are warnings, and the flight goes on.
+#[test]
+fn an_implausible_motor_is_warned_about() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 2.2, &|t| t);
+    let eng = tmp.path().join("motors/srocket_demo_m.eng");
+    let text = std::fs::read_to_string(&eng).unwrap();
+    let header = text.replace("42.0 61.0 srocket-example", "42.0 130.0 srocket-example");
+    assert_ne!(header, text, "the demo motor's header moved");
+    std::fs::write(&eng, header).unwrap();
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(0, "srocket fly with a 306 s motor");
+    let e = &ran.stderr;
+    let isp = 2.2 * 57245.0 / (42.0 * 9.80665);
+    for part in [
+        "warning: the motor's implied specific impulse I/(m_p g0) = 125939 N s".to_string(),
+        format!(
+            "= {isp:.1} s is implausible for a solid motor (solid propellants deliver about 100 to 300 s)"
+        ),
+        "warning: the loaded motor of".to_string(),
+        "weighs 130 kg (its header), more than the vehicle's liftoff_kg of 110 kg".to_string(),
+        "warning: the empty motor case of".to_string(),
+        "(loaded 130 kg - propellant 42 kg = 88 kg, its header) is heavier than the vehicle's \
+         coast_kg of 68 kg"
+            .to_string(),
+    ] {
+        assert!(e.contains(&part), "stderr lacks `{part}`:\n{e}");
+    }
+    assert!(
+        squeeze(&ran.stdout).contains(&format!("I/(m_p g0) {isp:.1} s")),
+        "{}",
+        ran.stdout
+    );
+}
+
+/// A motor in kN is refused (above); the warning on its specific impulse says why first, and
+/// the refusal names the liftoff thrust/weight of the curve's first point, not of its 0 N at
+/// ignition.
+#[test]
+fn a_motor_in_kn_is_warned_about_before_it_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1e-3, &|t| t);
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(2, "srocket fly with a motor in kN");
+    let e = &ran.stderr;
+    let tw = 6.5 / (110.0 * 9.80665);
+    assert!(
+        e.contains("specific impulse I/(m_p g0) = 57 N s / (42 kg x 9.80665 m/s^2) = 0.1 s")
+            && e.contains(&format!("thrust/weight is {tw:.3} (thrust 6.5 N")),
+        "{e}"
+    );
 }

@@ -18,6 +18,10 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
     let started = std::time::Instant::now();
     let ctx = crate::search::SearchContext::new(mission)?.with_nose_flow(nose_flow());
     let prepared = ctx.prepare_cli(args.length, args.diameter, args.payload)?;
+    let motor = crate::report::MotorSummary::of(&prepared.vehicle);
+    for w in motor.warnings(ctx.motor_file.as_ref()) {
+        eprintln!("warning: {w}");
+    }
     let stop = if args.microgravity_end {
         StopAt::MicrogravityEnd
     } else {
@@ -74,6 +78,7 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
     if let Some(sized) = &prepared.sized {
         crate::report::write_sizing(&mut out, sized)?;
     }
+    crate::report::write_motor(&mut out, &motor, ctx.motor_file.as_ref())?;
     writeln!(out, "Guidance: {}", ctx.mission.guidance.name())?;
     if let Some(r) = law.sun_pointing_report() {
         crate::report::write_sun(&mut out, r)?;
@@ -115,8 +120,8 @@ fn refuse_grounded(
     if impact.sample.t_s >= t_b {
         return Ok(());
     }
-    let (thrust_n, _) = v.motor.thrust_and_mass_flow(0.0);
-    let weight_n = v.liftoff_mass_kg * dynamics::earth::STANDARD_GRAVITY_M_S2;
+    let motor = crate::report::MotorSummary::of(v);
+    let (thrust_n, weight_n) = (motor.liftoff_thrust_n, motor.liftoff_weight_n);
     let highest_m = flight.summary.apogee_altitude_m;
     Err(crate::error::bad(anyhow::anyhow!(
         "the vehicle hit the ground at t = {:.2} s, before its burnout at {t_b:.2} s (highest point {highest_m:.0} m): it cannot fly this mission. Liftoff thrust/weight is {:.3} (thrust {thrust_n:.1} N, weight {weight_n:.1} N) and the launch elevation {:.2} deg; check the thrust curve's units (N), the masses (kg) and `launch.elevation_deg` (degrees)",

@@ -32,7 +32,8 @@ pub use model::{
     VehicleSpec, slug,
 };
 pub use resolve::{
-    ImportFailure, Resolved, ThrustCurveFailure, read_imported_table, read_thrust_curve,
+    ImportFailure, MotorFileHeader, Resolved, ThrustCurveFailure, read_imported_table,
+    read_thrust_curve,
 };
 
 use check::Validator;

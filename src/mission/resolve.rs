@@ -23,6 +23,24 @@ pub struct Resolved {
     pub motor: Option<Motor>,
     /// The imported aerodynamic table (`None` for predicted tables).
     pub imported: Option<Arc<AeroTable>>,
+    /// The header of the explicit vehicle's `.eng` file (`None` for a constant motor and for
+    /// sized vehicles), to compare its masses with the vehicle's.
+    pub motor_file: Option<MotorFileHeader>,
+}
+
+/// What a `.eng` header says about the motor besides its curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotorFileHeader {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// Motor designation.
+    pub name: String,
+    /// Manufacturer.
+    pub manufacturer: String,
+    /// Propellant mass, kg.
+    pub propellant_kg: f64,
+    /// Loaded motor mass (propellant and case), kg.
+    pub total_kg: f64,
 }
 
 /// A RASP `.eng` thrust curve, read through [`read_user_file`] (regular files only, size
@@ -80,6 +98,7 @@ impl Mission {
     /// Reads every file the mission names, reporting all failures at once.
     pub fn resolve(&self) -> Result<Resolved, MissionError> {
         let mut v = Validator::new(&self.text, Vec::new());
+        let mut motor_file = None;
         let motor = match &self.vehicle {
             VehicleSpec::Sized(_) => None,
             VehicleSpec::Explicit(e) => match &e.motor {
@@ -108,13 +127,22 @@ impl Mission {
                         );
                         None
                     }
-                    Ok(curve) => match curve.into_thrust_curve(e.propellant_kg) {
-                        Ok(c) => Some(Motor::Curve(c)),
-                        Err(err) => {
-                            v.problem("vehicle.explicit.motor.file", err.to_string());
-                            None
+                    Ok(curve) => {
+                        motor_file = Some(MotorFileHeader {
+                            path: path.clone(),
+                            name: curve.name.clone(),
+                            manufacturer: curve.manufacturer.clone(),
+                            propellant_kg: curve.propellant_kg,
+                            total_kg: curve.total_kg,
+                        });
+                        match curve.into_thrust_curve(e.propellant_kg) {
+                            Ok(c) => Some(Motor::Curve(c)),
+                            Err(err) => {
+                                v.problem("vehicle.explicit.motor.file", err.to_string());
+                                None
+                            }
                         }
-                    },
+                    }
                     Err(err) => {
                         v.problem("vehicle.explicit.motor.file", err.to_string());
                         None
@@ -154,7 +182,11 @@ impl Mission {
             },
         };
         if v.problems.is_empty() {
-            Ok(Resolved { motor, imported })
+            Ok(Resolved {
+                motor,
+                imported,
+                motor_file,
+            })
         } else {
             Err(MissionError::new(self.path.clone(), v.problems))
         }

@@ -299,3 +299,66 @@ fn a_motor_in_kn_is_warned_about_before_it_is_refused() {
         "{e}"
     );
 }
+
+/// `shape = "von_karman"` and `"lv_haack"` are the Haack noses of c = 0 and 1/3; on 63ca8f0
+/// "von_karman" was refused, and `haack` without `c` did not say which c is which.
+#[test]
+fn nose_names_a_newcomer_tries() {
+    use srocket::mission::{Mission, VehicleSpec};
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| t);
+    let text = std::fs::read_to_string(&file).unwrap();
+    let ogive = r#"nose = { shape = "tangent_ogive", length_m = 0.8 }"#;
+    let with_nose = |nose: &str| {
+        let t = text.replace(ogive, nose);
+        assert_ne!(t, text, "the nose line moved");
+        std::fs::write(&file, &t).unwrap();
+        t
+    };
+    for (name, c) in [("von_karman", 0.0), ("lv_haack", 1.0 / 3.0)] {
+        let t = with_nose(&format!(r#"nose = {{ shape = "{name}", length_m = 0.8 }}"#));
+        check(tmp.path(), &file).expect_code(0, &format!("srocket check with shape = {name}"));
+        let m = Mission::from_toml(&file, &t).unwrap();
+        let VehicleSpec::Explicit(e) = &m.vehicle else {
+            panic!("the demo is explicit")
+        };
+        assert_eq!(
+            e.configuration.nose.shape,
+            aero::NoseShape::Haack { c },
+            "{name}"
+        );
+    }
+    // a named Haack nose takes no c
+    with_nose(r#"nose = { shape = "von_karman", c = 0.3, length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with von_karman and a c");
+    assert!(
+        ran.stderr
+            .contains("`vehicle.explicit.nose.c`: is not a parameter of shape \"von_karman\""),
+        "{}",
+        ran.stderr
+    );
+    // `haack` without `c` says what c means, at the shape (line and column kept)
+    let t = with_nose(r#"nose = { shape = "haack", length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with haack and no c");
+    let line = 1 + t.lines().position(|l| l.starts_with("nose =")).unwrap();
+    let e = &ran.stderr;
+    for part in [
+        format!("mission.toml:{line}:18: `vehicle.explicit.nose.shape`: shape \"haack\" needs `c`"),
+        "c = 0 is the von Karman nose, c = 1/3 the LV-Haack nose, allowed: 0 <= c <= 2/3".into(),
+        "shape = \"von_karman\" and shape = \"lv_haack\" need no c".into(),
+    ] {
+        assert!(e.contains(&part), "stderr lacks `{part}`:\n{e}");
+    }
+    // an unknown shape lists the names
+    with_nose(r#"nose = { shape = "karman", length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with shape = karman");
+    assert!(
+        ran.stderr.contains("\"karman\" is not one of")
+            && ran.stderr.contains("\"von_karman\", \"lv_haack\""),
+        "{}",
+        ran.stderr
+    );
+}

@@ -89,14 +89,11 @@ pub enum VehicleFile {
     Explicit(Box<ExplicitFile>),
 }
 
-/// The nose shapes of [`aero::NoseShape`], tagged by `shape` in the file.
+/// The nose shapes of [`aero::NoseShape`], tagged by `shape` in the file, and the names of two
+/// Haack noses (issue 18: `shape = "von_karman"` was refused).
 #[derive(Deserialize)]
-#[serde(
-    remote = "aero::NoseShape",
-    rename_all = "snake_case",
-    deny_unknown_fields
-)]
-enum NoseShapeDef {
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+enum NoseShapeName {
     /// Parabolic series.
     Parabolic {
         /// K.
@@ -116,8 +113,43 @@ enum NoseShapeDef {
         /// C.
         c: f64,
     },
+    /// The von Karman (LD-Haack) nose: Haack with C = 0.
+    VonKarman {},
+    /// The LV-Haack nose: Haack with C = 1/3.
+    LvHaack {},
     /// Ellipsoid.
     Ellipsoid {},
+}
+
+impl From<NoseShapeName> for aero::NoseShape {
+    fn from(n: NoseShapeName) -> Self {
+        use aero::NoseShape as S;
+        match n {
+            NoseShapeName::Parabolic { k } => S::Parabolic { k },
+            NoseShapeName::Power { n } => S::Power { n },
+            NoseShapeName::TangentOgive {} => S::TangentOgive,
+            NoseShapeName::Cone {} => S::Cone,
+            NoseShapeName::Haack { c } => S::Haack { c },
+            NoseShapeName::VonKarman {} => S::Haack { c: VON_KARMAN_C },
+            NoseShapeName::LvHaack {} => S::Haack { c: LV_HAACK_C },
+            NoseShapeName::Ellipsoid {} => S::Ellipsoid,
+        }
+    }
+}
+
+/// The Haack series' C of the von Karman nose (least drag for a given length and diameter).
+pub const VON_KARMAN_C: f64 = 0.0;
+/// The Haack series' C of the LV-Haack nose (least drag for a given length and volume).
+pub const LV_HAACK_C: f64 = 1.0 / 3.0;
+
+/// Reads an [`aero::NoseShape`] (with `#[serde(with = "NoseShapeDef")]`) through its names in
+/// the file, [`NoseShapeName`].
+struct NoseShapeDef;
+
+impl NoseShapeDef {
+    fn deserialize<'de, D: serde::Deserializer<'de>>(d: D) -> Result<aero::NoseShape, D::Error> {
+        NoseShapeName::deserialize(d).map(Into::into)
+    }
 }
 
 /// The fin profiles of [`aero::FinProfile`].

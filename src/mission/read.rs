@@ -224,7 +224,14 @@ impl<'t> Reader<'t> {
             && path.ends_with(&format!(".{}", t.tag))
         {
             let field = rest.trim_end_matches('`');
-            return format!("{} \"{}\" needs `{field}`", t.tag, t.variant);
+            let hint = match (t.variant.as_str(), field) {
+                ("haack", "c") => {
+                    " (c = 0 is the von Karman nose, c = 1/3 the LV-Haack nose, allowed: 0 <= \
+                     c <= 2/3; shape = \"von_karman\" and shape = \"lv_haack\" need no c)"
+                }
+                _ => "",
+            };
+            return format!("{} \"{}\" needs `{field}`{hint}", t.tag, t.variant);
         }
         serde.to_string()
     }

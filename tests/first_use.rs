@@ -170,3 +170,217 @@ fn an_impossible_burnout_speed_is_warned_about() {
         ran.stderr
     );
 }
+
+/// `text` with every run of spaces made one space.
+fn squeeze(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if !(c == ' ' && out.ends_with(' ')) {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn check(dir: &Path, mission: &Path) -> Ran {
+    srocket(dir, &["check".as_ref(), mission.as_os_str()])
+}
+
+/// Liftoff 150 kg, propellant 80 kg, coast 60 kg: on 63ca8f0 `check` said ok and 10 kg vanished
+/// at burnout.
+#[test]
+fn masses_that_do_not_add_up_are_refused_at_the_coast_mass() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| {
+        let e = t
+            .replace("liftoff_kg = 110.0", "liftoff_kg = 150.0")
+            .replace("propellant_kg = 42.0", "propellant_kg = 80.0")
+            .replace("coast_kg = 68.0", "coast_kg = 60.0");
+        assert_eq!(
+            e.matches("= 150.0").count(),
+            1,
+            "the demo mission's masses moved"
+        );
+        e
+    });
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with masses that do not add up");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let line = 1 + text
+        .lines()
+        .position(|l| l.starts_with("coast_kg"))
+        .unwrap();
+    let place = format!("mission.toml:{line}:12: `vehicle.explicit.mass.coast_kg`: 60 kg");
+    let e = &ran.stderr;
+    for part in [
+        place.as_str(),
+        "150 - 80 = 70 kg",
+        "differ by 10 kg",
+        "<= 1e-6 x liftoff_kg = 0.00015 kg",
+        "give coast_kg = 70",
+    ] {
+        assert!(e.contains(part), "stderr lacks `{part}`:\n{e}");
+    }
+
+    // the demo's masses (110 - 42 = 68 kg, whose propellant matches its motor file) pass to
+    // within the tolerance, 1.1e-4 kg
+    let close = text
+        .replace("liftoff_kg = 150.0", "liftoff_kg = 110.0")
+        .replace("propellant_kg = 80.0", "propellant_kg = 42.0")
+        .replace("coast_kg = 60.0", "coast_kg = 67.9999");
+    std::fs::write(&file, close).unwrap();
+    check(tmp.path(), &file).expect_code(0, "srocket check with 110 - 42 - 67.9999 kg");
+}
+
+/// `fly` prints the motor: total impulse, average and peak thrust, burn time, liftoff
+/// thrust/weight, the implied specific impulse and the `.eng` header's masses beside the
+/// vehicle's; the demo motor (57245 N s from 42 kg: 139 s) raises no warning.
+#[test]
+fn fly_prints_the_motor_summary() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| t);
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(0, "srocket fly demo");
+    // the columns' widths aside
+    let o = squeeze(&ran.stdout);
+    let g0 = 9.80665;
+    for part in [
+        "Motor\n".to_string(),
+        "total impulse 57245 N s".to_string(),
+        "burn time 8.60 s".to_string(),
+        format!("average thrust {:.1} N", 57245.0 / 8.6),
+        "peak thrust 7800.0 N".to_string(),
+        format!(
+            "liftoff thrust/weight {:.2} (6500.0 N at 0.05 s / weight {:.1} N)",
+            6500.0 / (110.0 * g0),
+            110.0 * g0
+        ),
+        format!(
+            "implied specific impulse I/(m_p g0) {:.1} s (propellant 42 kg)",
+            57245.0 / (42.0 * g0)
+        ),
+        "(SR-M1, srocket-example): propellant 42 kg, loaded 61 kg; vehicle: liftoff 110 kg, \
+         propellant 42 kg, coast 68 kg"
+            .to_string(),
+    ] {
+        assert!(o.contains(&part), "stdout lacks `{part}`:\n{o}");
+    }
+    assert!(!ran.stderr.contains("warning"), "{}", ran.stderr);
+}
+
+/// The team's hand-written `.eng` implied 306 s, more than a solid motor delivers; its header
+/// said a loaded motor heavier than the rocket. Both are warnings, and the flight goes on.
+#[test]
+fn an_implausible_motor_is_warned_about() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 2.2, &|t| t);
+    let eng = tmp.path().join("motors/srocket_demo_m.eng");
+    let text = std::fs::read_to_string(&eng).unwrap();
+    let header = text.replace("42.0 61.0 srocket-example", "42.0 130.0 srocket-example");
+    assert_ne!(header, text, "the demo motor's header moved");
+    std::fs::write(&eng, header).unwrap();
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(0, "srocket fly with a 306 s motor");
+    let e = &ran.stderr;
+    let isp = 2.2 * 57245.0 / (42.0 * 9.80665);
+    for part in [
+        "warning: the motor's implied specific impulse I/(m_p g0) = 125939 N s".to_string(),
+        format!(
+            "= {isp:.1} s is implausible for a solid motor (solid propellants deliver about 100 to 300 s)"
+        ),
+        "warning: the loaded motor of".to_string(),
+        "weighs 130 kg (its header), more than the vehicle's liftoff_kg of 110 kg".to_string(),
+        "warning: the empty motor case of".to_string(),
+        "(loaded 130 kg - propellant 42 kg = 88 kg, its header) is heavier than the vehicle's \
+         coast_kg of 68 kg"
+            .to_string(),
+    ] {
+        assert!(e.contains(&part), "stderr lacks `{part}`:\n{e}");
+    }
+    assert!(
+        squeeze(&ran.stdout).contains(&format!("I/(m_p g0) {isp:.1} s")),
+        "{}",
+        ran.stdout
+    );
+}
+
+/// A motor in kN is refused (above); the warning on its specific impulse says why first, and
+/// the refusal names the liftoff thrust/weight of the curve's first point, not of its 0 N at
+/// ignition.
+#[test]
+fn a_motor_in_kn_is_warned_about_before_it_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1e-3, &|t| t);
+    let (ran, _) = fly(tmp.path(), &file);
+    ran.expect_code(2, "srocket fly with a motor in kN");
+    let e = &ran.stderr;
+    let tw = 6.5 / (110.0 * 9.80665);
+    assert!(
+        e.contains("specific impulse I/(m_p g0) = 57 N s / (42 kg x 9.80665 m/s^2) = 0.1 s")
+            && e.contains(&format!("thrust/weight is {tw:.3} (thrust 6.5 N")),
+        "{e}"
+    );
+}
+
+/// `shape = "von_karman"` and `"lv_haack"` are the Haack noses of c = 0 and 1/3; on 63ca8f0
+/// "von_karman" was refused, and `haack` without `c` did not say which c is which.
+#[test]
+fn nose_names_a_newcomer_tries() {
+    use srocket::mission::{Mission, VehicleSpec};
+    let tmp = tempfile::tempdir().unwrap();
+    let file = demo(tmp.path(), 1.0, &|t| t);
+    let text = std::fs::read_to_string(&file).unwrap();
+    let ogive = r#"nose = { shape = "tangent_ogive", length_m = 0.8 }"#;
+    let with_nose = |nose: &str| {
+        let t = text.replace(ogive, nose);
+        assert_ne!(t, text, "the nose line moved");
+        std::fs::write(&file, &t).unwrap();
+        t
+    };
+    for (name, c) in [("von_karman", 0.0), ("lv_haack", 1.0 / 3.0)] {
+        let t = with_nose(&format!(r#"nose = {{ shape = "{name}", length_m = 0.8 }}"#));
+        check(tmp.path(), &file).expect_code(0, &format!("srocket check with shape = {name}"));
+        let m = Mission::from_toml(&file, &t).unwrap();
+        let VehicleSpec::Explicit(e) = &m.vehicle else {
+            panic!("the demo is explicit")
+        };
+        assert_eq!(
+            e.configuration.nose.shape,
+            aero::NoseShape::Haack { c },
+            "{name}"
+        );
+    }
+    // a named Haack nose takes no c
+    with_nose(r#"nose = { shape = "von_karman", c = 0.3, length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with von_karman and a c");
+    assert!(
+        ran.stderr
+            .contains("`vehicle.explicit.nose.c`: is not a parameter of shape \"von_karman\""),
+        "{}",
+        ran.stderr
+    );
+    // `haack` without `c` says what c means, at the shape (line and column kept)
+    let t = with_nose(r#"nose = { shape = "haack", length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with haack and no c");
+    let line = 1 + t.lines().position(|l| l.starts_with("nose =")).unwrap();
+    let e = &ran.stderr;
+    for part in [
+        format!("mission.toml:{line}:18: `vehicle.explicit.nose.shape`: shape \"haack\" needs `c`"),
+        "c = 0 is the von Karman nose, c = 1/3 the LV-Haack nose, allowed: 0 <= c <= 2/3".into(),
+        "shape = \"von_karman\" and shape = \"lv_haack\" need no c".into(),
+    ] {
+        assert!(e.contains(&part), "stderr lacks `{part}`:\n{e}");
+    }
+    // an unknown shape lists the names
+    with_nose(r#"nose = { shape = "karman", length_m = 0.8 }"#);
+    let ran = check(tmp.path(), &file);
+    ran.expect_code(2, "srocket check with shape = karman");
+    assert!(
+        ran.stderr.contains("\"karman\" is not one of")
+            && ran.stderr.contains("\"von_karman\", \"lv_haack\""),
+        "{}",
+        ran.stderr
+    );
+}

@@ -320,7 +320,7 @@ fn check_mcaps(dir: &Path, file: &str, summary: &Value) {
                         assert_eq!(labels, EVENTS, "{name}: events");
                         let states = c.counts["/rocket/state"];
                         assert_eq!(c.counts["/rocket/location"], states, "{name}");
-                        assert_eq!(c.counts["/tf"], 2 * states, "{name}");
+                        assert_eq!(c.counts["/tf"], states, "{name}");
                         assert_eq!(c.counts["/tf_static"], 1, "{name}");
                         assert!(c.counts["/rocket/scene"] > 0, "{name}: no scene updates");
                         println!(

@@ -21,8 +21,8 @@ mod writer;
 
 pub use json::{quat_json, sec_nsec, time_json, vec3_json};
 pub use messages::{
-    LOG_LEVEL_INFO, LOG_LEVEL_WARNING, frame_transform, location_fix, log, phase_number,
-    rocket_state,
+    LOG_LEVEL_INFO, LOG_LEVEL_WARNING, frame_transform, frame_transforms, location_fix, log,
+    phase_number, rocket_state,
 };
 pub use primitives::{
     Entity, LINE_LOOP, LINE_STRIP, Rgba, arrow, cylinder, line, pose_json, scene_update, text,
@@ -33,6 +33,11 @@ pub use state::{FieldKind, STATE_FIELDS, state_schema};
 /// `foxglove.FrameTransform` JSON schema (vendored).
 pub const FRAME_TRANSFORM_SCHEMA: &str =
     include_str!("../../../foxglove/schemas/FrameTransform.json");
+/// `foxglove.FrameTransforms` JSON schema (vendored): every moving transform of one time step
+/// in one message, so that the latest `/tf` message alone holds the whole moving tree (see
+/// <https://docs.foxglove.dev/docs/sdk/schemas/frame-transforms>).
+pub const FRAME_TRANSFORMS_SCHEMA: &str =
+    include_str!("../../../foxglove/schemas/FrameTransforms.json");
 /// `foxglove.LocationFix` JSON schema (vendored).
 pub const LOCATION_FIX_SCHEMA: &str = include_str!("../../../foxglove/schemas/LocationFix.json");
 /// `foxglove.Log` JSON schema (vendored).

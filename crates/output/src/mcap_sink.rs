@@ -6,7 +6,7 @@
 //! | topic | schema | content |
 //! |---|---|---|
 //! | `/tf_static` | `foxglove.FrameTransform` | `earth` (ECEF) -> `map` (launch-site ENU), once at t = 0 |
-//! | `/tf` | `foxglove.FrameTransform` | `map` -> `base_link` (rocket position in ENU and attitude) and `map` -> `rocket_enu` (same position, ENU axes: a camera frame that keeps "up" up) |
+//! | `/tf` | `foxglove.FrameTransforms` | one message per time step holding both moving transforms: `map` -> `base_link` (rocket position in ENU and attitude) and `map` -> `rocket_enu` (same position, ENU axes: a camera frame that keeps "up" up) |
 //! | `/rocket/location` | `foxglove.LocationFix` | latitude, longitude, altitude, course, ENU velocity |
 //! | `/rocket/state` | `srocket.RocketState` | every `Sample` field in convenient units |
 //! | `/rocket/scene` | `foxglove.SceneUpdate` | trajectory so far, the scaled rocket, the microgravity level, the Sun direction |
@@ -354,7 +354,6 @@ pub fn write_mcap(
             &r_enu,
             &q_enu_from_body,
         )?;
-        out.send_bytes(channels.tf, t_ns, &tf)?;
         let tf_level = fx::frame_transform(
             &mut guard,
             t_ns,
@@ -363,7 +362,9 @@ pub fn write_mcap(
             &r_enu,
             &UnitQuaternion::identity(),
         )?;
-        out.send_bytes(channels.tf, t_ns, &tf_level)?;
+        // both in one message: a seek restores only the latest message of each topic, and
+        // with one message per frame the other frame would be missing
+        out.send_bytes(channels.tf, t_ns, &fx::frame_transforms(&[tf, tf_level]))?;
 
         let fix = fx::location_fix(&mut guard, t_ns, s)?;
         out.send_bytes(channels.location, t_ns, &fix)?;
@@ -510,8 +511,8 @@ fn add_channels(out: &mut Out<'_>) -> Result<Channels, OutputError> {
             "/tf_static",
         )?,
         tf: add(
-            "foxglove.FrameTransform",
-            fx::FRAME_TRANSFORM_SCHEMA.as_bytes(),
+            "foxglove.FrameTransforms",
+            fx::FRAME_TRANSFORMS_SCHEMA.as_bytes(),
             "/tf",
         )?,
         location: add(

@@ -106,8 +106,18 @@ fn every_message_validates_and_times_agree() {
             );
             assert!(msg["phase"].is_i64() && msg["phase_name"].is_string());
         }
-        "/tf" if msg["child_frame_id"] == "base_link" => {
-            tf_at.insert(log_time, msg.clone());
+        "/tf" => {
+            // one foxglove.FrameTransforms per time step with both moving frames
+            let tfs = msg["transforms"].as_array().unwrap();
+            let children: Vec<&str> = tfs
+                .iter()
+                .map(|t| t["child_frame_id"].as_str().unwrap())
+                .collect();
+            assert_eq!(children, ["base_link", "rocket_enu"], "/tf at {log_time}");
+            for t in tfs {
+                assert_eq!(t["parent_frame_id"], "map");
+            }
+            tf_at.insert(log_time, tfs[0].clone());
         }
         "/tf_static" => {
             assert_eq!(msg["parent_frame_id"], "earth");
@@ -117,7 +127,7 @@ fn every_message_validates_and_times_agree() {
         _ => {}
     });
     let schemas: BTreeMap<String, String> = [
-        ("/tf", "foxglove.FrameTransform"),
+        ("/tf", "foxglove.FrameTransforms"),
         ("/tf_static", "foxglove.FrameTransform"),
         ("/rocket/location", "foxglove.LocationFix"),
         ("/rocket/state", "srocket.RocketState"),
@@ -134,7 +144,7 @@ fn every_message_validates_and_times_agree() {
     let n_states = flight.samples.len() + flight.events.len();
     assert_eq!(counts["/rocket/state"], n_states);
     assert_eq!(counts["/rocket/location"], n_states);
-    assert_eq!(counts["/tf"], 2 * n_states);
+    assert_eq!(counts["/tf"], n_states);
     assert_eq!(counts["/tf_static"], 1);
     assert_eq!(counts["/events"], flight.events.len());
     // the scene at about 1 Hz: at most one per second of flight plus the final one

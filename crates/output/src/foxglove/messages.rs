@@ -33,6 +33,22 @@ pub fn frame_transform(
     Ok(w.finish())
 }
 
+/// A `foxglove.FrameTransforms` (`{"transforms": [...]}`) of already serialized
+/// `foxglove.FrameTransform` objects (from [`frame_transform`]).
+pub fn frame_transforms(transforms: &[Vec<u8>]) -> Vec<u8> {
+    let len: usize = transforms.iter().map(|t| t.len() + 1).sum();
+    let mut out = Vec::with_capacity(len + 16);
+    out.extend_from_slice(b"{\"transforms\":[");
+    for (i, t) in transforms.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        out.extend_from_slice(t);
+    }
+    out.extend_from_slice(b"]}");
+    out
+}
+
 /// A `foxglove.LocationFix` of the rocket (frame `base_link`), with the course and the local
 /// ENU velocity. Latitude is geocentric on the sphere; altitude is above the sphere.
 pub fn location_fix(

@@ -8,6 +8,7 @@ use super::*;
 fn vendored_schemas_parse_and_are_named() {
     for (text, title) in [
         (FRAME_TRANSFORM_SCHEMA, "foxglove.FrameTransform"),
+        (FRAME_TRANSFORMS_SCHEMA, "foxglove.FrameTransforms"),
         (LOCATION_FIX_SCHEMA, "foxglove.LocationFix"),
         (LOG_SCHEMA, "foxglove.Log"),
         (SCENE_UPDATE_SCHEMA, "foxglove.SceneUpdate"),

@@ -90,3 +90,36 @@ fn layout_panels_topics_and_fields_exist() {
         "/rocket/state"
     );
 }
+
+/// Foxglove reads a panel's title from `foxglovePanelTitle`, Lichtblick (the open-source fork of
+/// Foxglove Studio) from `lichtblickPanelTitle`: every titled panel carries both, equal.
+#[test]
+fn panel_titles_for_foxglove_and_lichtblick() {
+    let l = layout();
+    let mut titled = 0;
+    for (id, cfg) in l["configById"].as_object().unwrap() {
+        let foxglove = cfg.get("foxglovePanelTitle");
+        let lichtblick = cfg.get("lichtblickPanelTitle");
+        assert_eq!(
+            foxglove, lichtblick,
+            "{id}: foxglovePanelTitle vs lichtblickPanelTitle"
+        );
+        if let Some(t) = foxglove {
+            assert!(t.as_str().is_some_and(|t| !t.is_empty()), "{id}: title {t}");
+            titled += 1;
+        }
+    }
+    assert!(titled >= 5, "only {titled} titled panels");
+}
+
+/// Transform preloading is on in the 3D panel, so that after a seek the transform tree holds
+/// every frame at the seek time. The key is Lichtblick's 3D panel setting
+/// `scene.transforms.enablePreloading` (the "transforms > settings" node of
+/// `packages/suite-base/src/panels/ThreeDeeRender/renderables/FrameAxes.ts` in
+/// github.com/lichtblick-suite/lichtblick).
+#[test]
+fn three_d_panel_preloads_transforms() {
+    let l = layout();
+    let t = &l["configById"]["3D!srocket-scene"]["scene"]["transforms"];
+    assert_eq!(t["enablePreloading"], true, "3D scene.transforms: {t}");
+}

@@ -84,6 +84,7 @@ pub fn record_for<'a>(
         earth: ctx.problem.scenario.earth,
         guidance: ctx.mission.guidance.name(),
         sun_unit_ecef: sun_unit_ecef(ctx),
+        microgravity_altitude_m: ctx.problem.scenario.model.microgravity_altitude_m,
     }
 }
 

@@ -124,8 +124,10 @@ pub(crate) fn csv_text(
     out.push('\n');
     for item in timeline(record.flight)? {
         let event = match item {
-            TimelineItem::Sample(_) => "",
-            TimelineItem::Event(e) if include_events => e.kind.label(),
+            TimelineItem::Sample(_) => "".into(),
+            TimelineItem::Event(e) if include_events => {
+                crate::event_label(e.kind, record.microgravity_altitude_m)
+            }
             TimelineItem::Event(_) => continue,
         };
         let s = item.sample();

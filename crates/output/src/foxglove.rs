@@ -25,8 +25,8 @@ pub use messages::{
     phase_number, rocket_state,
 };
 pub use primitives::{
-    Entity, LINE_LOOP, LINE_STRIP, Rgba, arrow, cylinder, line, pose_json, scene_update, text,
-    triangles,
+    Entity, LINE_LOOP, LINE_STRIP, Rgba, arrow, cylinder, line, pose_json, scene_update,
+    scene_update_with_strip, text, triangles,
 };
 pub use state::{FieldKind, STATE_FIELDS, state_schema};
 

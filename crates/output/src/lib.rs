@@ -49,7 +49,9 @@ pub use finite::{FiniteGuard, NonFinitePolicy};
 pub use mcap_sink::{McapOptions, McapSink, McapWriteSummary, write_mcap};
 pub use memory::{MemorySink, OwnedFlightRecord};
 pub use plot::{MapOptimum, MicrogravityMap};
-pub use record::{FlightRecord, LaunchSite, TimelineItem, VehicleOutline, timeline};
+pub use record::{
+    FlightRecord, LaunchSite, TimelineItem, VehicleOutline, event_label, km_text, timeline,
+};
 
 /// Somewhere a finished flight can be written (an MCAP file, a CSV file, memory).
 pub trait FlightSink {

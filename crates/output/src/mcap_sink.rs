@@ -9,11 +9,14 @@
 //! | `/tf` | `foxglove.FrameTransforms` | one message per time step holding both moving transforms: `map` -> `base_link` (rocket position in ENU and attitude) and `map` -> `rocket_enu` (same position, ENU axes: a camera frame that keeps "up" up) |
 //! | `/rocket/location` | `foxglove.LocationFix` | latitude, longitude, altitude, course, ENU velocity |
 //! | `/rocket/state` | `srocket.RocketState` | every `Sample` field in convenient units |
-//! | `/rocket/scene` | `foxglove.SceneUpdate` | trajectory so far, the scaled rocket, the microgravity level, the Sun direction |
+//! | `/rocket/scene` | `foxglove.SceneUpdate` | at every state: the scaled rocket, the Sun direction, the trajectory so far (a line strip of at most `max_trajectory_points`) |
+//! | `/rocket/level` | `foxglove.SceneUpdate` | the microgravity level, once at t = 0 |
 //! | `/events` | `foxglove.Log` | one message per located event |
 //!
-//! `earth` -> `map` is on its own topic so that Foxglove's look-back on seek (the latest message
-//! of each topic) always finds it. The mission file is an attachment; the sizing is the metadata
+//! The seek rule: at any time t, the latest message of each topic at or before t draws the
+//! whole scene (a seek restores only those): `/tf` carries every moving frame, `/rocket/scene`
+//! the rocket and the whole trail so far, and what never changes (`earth` -> `map`, the level)
+//! is on topics of its own, sent once at t = 0. One state per time step, strictly increasing. The mission file is an attachment; the sizing is the metadata
 //! record "sizing"; run information is the metadata record "srocket".
 
 use std::borrow::Cow;
@@ -39,16 +42,9 @@ pub struct McapOptions {
     /// Scale factor of the rocket model in the 3D scene (a real 8 m rocket is invisible from
     /// 100 km away).
     pub model_scale: f64,
-    /// Interval between scene updates of the rocket model, s.
-    pub scene_interval_s: f64,
-    /// Interval between re-sends of the trajectory line, s (at a scene update).
-    pub trajectory_interval_s: f64,
-    /// Interval between re-sends of the static microgravity level, s (at a scene update).
-    pub level_interval_s: f64,
-    /// Largest number of points of the trajectory line strip (decimated beyond that).
+    /// Largest number of points of the trajectory line strip (decimated beyond that, see
+    /// `Trail`).
     pub max_trajectory_points: usize,
-    /// Altitude of the level drawn in the scene (the microgravity altitude), m.
-    pub level_altitude_m: f64,
     /// What to do with NaN or infinite values.
     pub non_finite: NonFinitePolicy,
     /// Target uncompressed chunk size, bytes.
@@ -61,11 +57,7 @@ impl Default for McapOptions {
     fn default() -> Self {
         Self {
             model_scale: 200.0,
-            scene_interval_s: 1.0,
-            trajectory_interval_s: 5.0,
-            level_interval_s: 60.0,
             max_trajectory_points: 500,
-            level_altitude_m: 100_000.0,
             non_finite: NonFinitePolicy::Reject,
             chunk_size_bytes: mcap::WriteOptions::DEFAULT_CHUNK_SIZE,
             zstd_level: 0,
@@ -184,20 +176,78 @@ fn log_time_ns(epoch_ns: u64, t_s: f64) -> Result<u64, OutputError> {
     Ok(epoch_ns + (t_s * 1e9).round() as u64)
 }
 
-/// Every `k`-th point such that at most `max` remain, always keeping the last one.
-pub(crate) fn decimate(points: &[Vector3<f64>], max: usize) -> Vec<Vector3<f64>> {
-    let max = max.max(2);
-    if points.len() <= max {
-        return points.to_vec();
+/// The trajectory so far as the points of one line strip, at most `max` of them: every
+/// `stride`-th state (`stride` a power of two, doubled whenever the kept points would exceed
+/// `max - 1`) and the latest one. The kept points stay the same from one sample to the next
+/// until the stride doubles, so the per-sample trail repeats its earlier bytes and zstd stores
+/// it almost for free; the serialized kept points are cached.
+struct Trail {
+    max: usize,
+    stride: usize,
+    points: Vec<Vector3<f64>>,
+    kept: usize,
+    kept_json: String,
+    latest_json: String,
+}
+
+impl Trail {
+    fn new(max: usize, capacity: usize) -> Self {
+        Self {
+            max: max.max(2),
+            stride: 1,
+            points: Vec::with_capacity(capacity),
+            kept: 0,
+            kept_json: String::new(),
+            latest_json: String::new(),
+        }
     }
-    let stride = (points.len() - 1).div_ceil(max - 1);
-    let mut out: Vec<_> = points.iter().step_by(stride).copied().collect();
-    if let Some(last) = points.last()
-        && out.last() != Some(last)
-    {
-        out.push(*last);
+
+    fn point_json(
+        g: &mut FiniteGuard,
+        p: &Vector3<f64>,
+        out: &mut String,
+    ) -> Result<(), OutputError> {
+        use std::fmt::Write as _;
+        let x = g.num("trajectory.x", p.x)?;
+        let y = g.num("trajectory.y", p.y)?;
+        let z = g.num("trajectory.z", p.z)?;
+        let _ = write!(out, "{{\"x\":{x:?},\"y\":{y:?},\"z\":{z:?}}}");
+        Ok(())
     }
-    out
+
+    fn push(&mut self, g: &mut FiniteGuard, p: Vector3<f64>) -> Result<(), OutputError> {
+        self.points.push(p);
+        let i = self.points.len() - 1;
+        // kept points 0, stride, 2 stride, ... up to i, plus the latest when it is not one
+        while i / self.stride + 2 > self.max {
+            self.stride *= 2;
+            self.kept = 0;
+            self.kept_json.clear();
+        }
+        // (re)fill the kept points up to i
+        while self.kept * self.stride <= i {
+            let q = self.points[self.kept * self.stride];
+            if self.kept > 0 {
+                self.kept_json.push(',');
+            }
+            Self::point_json(g, &q, &mut self.kept_json)?;
+            self.kept += 1;
+        }
+        self.latest_json.clear();
+        if i % self.stride != 0 {
+            Self::point_json(g, &p, &mut self.latest_json)?;
+        }
+        Ok(())
+    }
+
+    /// The strip's points, serialized.
+    fn points_json(&self) -> String {
+        if self.latest_json.is_empty() {
+            self.kept_json.clone()
+        } else {
+            format!("{},{}", self.kept_json, self.latest_json)
+        }
+    }
 }
 
 struct Channels {
@@ -206,6 +256,7 @@ struct Channels {
     location: u16,
     state: u16,
     scene: u16,
+    level: u16,
     events: u16,
 }
 
@@ -314,7 +365,14 @@ pub fn write_mcap(
         .iter()
         .map(|i| site.central_angle_rad(&i.sample().r_ecef_m))
         .fold(0.0_f64, f64::max);
-    let level = level_entity(&mut guard, &site, options.level_altitude_m, max_angle_rad)?;
+    let mg_alt_m = record.microgravity_altitude_m;
+    if !mg_alt_m.is_finite() {
+        return Err(OutputError::InvalidInput {
+            what: "microgravity altitude",
+            detail: format!("{mg_alt_m} m must be finite"),
+        });
+    }
+    let level = level_entity(&mut guard, &site, mg_alt_m, max_angle_rad)?;
 
     // earth -> map, once
     let tf_static = fx::frame_transform(
@@ -327,50 +385,93 @@ pub fn write_mcap(
     )?;
     out.send_bytes(channels.tf_static, epoch_ns, &tf_static)?;
 
-    let mut trajectory: Vec<Vector3<f64>> = Vec::with_capacity(items.len());
-    let mut next_scene_t_s = f64::NEG_INFINITY;
-    // The trajectory and the level are large and change slowly (the level never): they go out
-    // at lower rates than the rocket. Scene entities persist in Foxglove until replaced, so
-    // re-sending them now and then only keeps seeking backwards working.
-    let mut next_trajectory_t_s = f64::NEG_INFINITY;
-    let mut next_level_t_s = f64::NEG_INFINITY;
+    // The static scene (the microgravity level) on its own topic, once: the latest message of
+    // `/rocket/level` at or before any t is this one, so a seek always finds it.
+    let level_scene = fx::scene_update(epoch_ns, vec![level]);
+    out.send(channels.level, "/rocket/level", epoch_ns, 0.0, &level_scene)?;
+
+    let mut trail = Trail::new(options.max_trajectory_points, items.len());
     let sun_enu = record
         .sun_unit_ecef
         .map(|s| site.dcm_enu_from_ecef * s)
         .filter(|s| s.norm() > 0.0);
+    // The Sun arrow is drawn from the rocket in `rocket_enu` (the rocket's position with ENU
+    // axes, frame-locked): the same picture as an arrow placed in `map` at the rocket, and the
+    // same bytes at every sample.
+    let sun_entity = match sun_enu {
+        Some(sun) => {
+            let mut e = Entity::new("sun_direction", "rocket_enu", true);
+            let length_m = (5.0 * options.model_scale * record.outline.length_m).max(20_000.0);
+            e.arrows.push(fx::arrow(
+                &mut guard,
+                &Vector3::zeros(),
+                &sun,
+                length_m,
+                Rgba(1.0, 0.85, 0.0, 1.0),
+            )?);
+            e.texts.push(fx::text(
+                &mut guard,
+                &(sun.normalize() * length_m * 1.05),
+                "Sun",
+                14.0,
+                Rgba(1.0, 0.85, 0.0, 1.0),
+            )?);
+            Some(e)
+        }
+        None => None,
+    };
     for (k, item) in items.iter().enumerate() {
         let s = item.sample();
         let t_ns = log_time_ns(epoch_ns, s.t_s)?;
         guard.at(s.t_s);
-        let r_enu = site.r_enu_m(&s.r_ecef_m);
-        trajectory.push(r_enu);
+        // One state per time: an event located at a sample's time (liftoff at t = 0) shares
+        // the time step with it, and the last state of that time (the event's) is written.
+        let same_time_follows = items.get(k + 1).is_some_and(|n| n.t_s() == s.t_s);
+        if !same_time_follows {
+            let r_enu = site.r_enu_m(&s.r_ecef_m);
+            let q_enu_from_body = site.q_enu_from_body(&s.q_body_from_ecef);
+            let tf = fx::frame_transform(
+                &mut guard,
+                t_ns,
+                "map",
+                "base_link",
+                &r_enu,
+                &q_enu_from_body,
+            )?;
+            let tf_level = fx::frame_transform(
+                &mut guard,
+                t_ns,
+                "map",
+                "rocket_enu",
+                &r_enu,
+                &UnitQuaternion::identity(),
+            )?;
+            // both in one message: a seek restores only the latest message of each topic, and
+            // with one message per frame the other frame would be missing
+            out.send_bytes(channels.tf, t_ns, &fx::frame_transforms(&[tf, tf_level]))?;
 
-        let q_enu_from_body = site.q_enu_from_body(&s.q_body_from_ecef);
-        let tf = fx::frame_transform(
-            &mut guard,
-            t_ns,
-            "map",
-            "base_link",
-            &r_enu,
-            &q_enu_from_body,
-        )?;
-        let tf_level = fx::frame_transform(
-            &mut guard,
-            t_ns,
-            "map",
-            "rocket_enu",
-            &r_enu,
-            &UnitQuaternion::identity(),
-        )?;
-        // both in one message: a seek restores only the latest message of each topic, and
-        // with one message per frame the other frame would be missing
-        out.send_bytes(channels.tf, t_ns, &fx::frame_transforms(&[tf, tf_level]))?;
+            let fix = fx::location_fix(&mut guard, t_ns, s)?;
+            out.send_bytes(channels.location, t_ns, &fix)?;
 
-        let fix = fx::location_fix(&mut guard, t_ns, s)?;
-        out.send_bytes(channels.location, t_ns, &fix)?;
+            let state = fx::rocket_state(&mut guard, t_ns, s, &site)?;
+            out.send_bytes(channels.state, t_ns, &state)?;
 
-        let state = fx::rocket_state(&mut guard, t_ns, s, &site)?;
-        out.send_bytes(channels.state, t_ns, &state)?;
+            // The scene at every state, complete (see `Trail`): after a seek to any t the
+            // latest `/rocket/scene` message draws the rocket, the Sun and the trail so far.
+            trail.push(&mut guard, r_enu)?;
+            let mut entities = vec![rocket_entity(&mut guard, record, s, options.model_scale)?];
+            entities.extend(sun_entity.clone());
+            let scene = fx::scene_update_with_strip(
+                t_ns,
+                entities,
+                "trajectory",
+                "map",
+                &trail.points_json(),
+                2.0,
+                Rgba(1.0, 0.55, 0.1, 1.0),
+            );
+            out.send_bytes(channels.scene, t_ns, &scene)?;
+        }
 
         if let TimelineItem::Event(e) = item {
             let level = if e.kind == EventKind::EndOfWindow {
@@ -381,60 +482,10 @@ pub fn write_mcap(
             let msg = fx::log(
                 t_ns,
                 level,
-                &event_message(e.kind, s),
+                &event_message(e.kind, s, mg_alt_m),
                 record.mission_file_name,
             );
             out.send(channels.events, "/events", t_ns, s.t_s, &msg)?;
-        }
-
-        let last = k + 1 == items.len();
-        if s.t_s >= next_scene_t_s || last {
-            let mut entities = Vec::new();
-            if s.t_s >= next_level_t_s || last {
-                entities.push(level.clone());
-                next_level_t_s = s.t_s + options.level_interval_s;
-            }
-            if s.t_s >= next_trajectory_t_s || last {
-                let mut traj = Entity::new("trajectory", "map", false);
-                traj.lines.push(fx::line(
-                    &mut guard,
-                    fx::LINE_STRIP,
-                    &decimate(&trajectory, options.max_trajectory_points),
-                    2.0,
-                    Rgba(1.0, 0.55, 0.1, 1.0),
-                )?);
-                entities.push(traj);
-                next_trajectory_t_s = s.t_s + options.trajectory_interval_s;
-            }
-            entities.push(rocket_entity(&mut guard, record, s, options.model_scale)?);
-            if let Some(sun) = sun_enu {
-                let mut e = Entity::new("sun_direction", "map", false);
-                let length_m = (5.0 * options.model_scale * record.outline.length_m).max(20_000.0);
-                e.arrows.push(fx::arrow(
-                    &mut guard,
-                    &r_enu,
-                    &sun,
-                    length_m,
-                    Rgba(1.0, 0.85, 0.0, 1.0),
-                )?);
-                e.texts.push(fx::text(
-                    &mut guard,
-                    &(r_enu + sun.normalize() * length_m * 1.05),
-                    "Sun",
-                    14.0,
-                    Rgba(1.0, 0.85, 0.0, 1.0),
-                )?);
-                entities.push(e);
-            }
-            let scene = fx::scene_update(t_ns, entities);
-            out.send(channels.scene, "/rocket/scene", t_ns, s.t_s, &scene)?;
-            while next_scene_t_s <= s.t_s {
-                next_scene_t_s = if next_scene_t_s.is_finite() {
-                    next_scene_t_s + options.scene_interval_s
-                } else {
-                    s.t_s + options.scene_interval_s
-                };
-            }
         }
     }
 
@@ -461,22 +512,10 @@ fn check_options(o: &McapOptions) -> Result<(), OutputError> {
             format!("{} must be finite and > 0", o.model_scale),
         );
     }
-    if !(o.scene_interval_s > 0.0 && o.scene_interval_s.is_finite()) {
-        return bad(
-            "scene_interval_s",
-            format!("{} s must be finite and > 0", o.scene_interval_s),
-        );
-    }
     if o.max_trajectory_points < 2 {
         return bad(
             "max_trajectory_points",
             format!("{} must be >= 2", o.max_trajectory_points),
-        );
-    }
-    if !o.level_altitude_m.is_finite() {
-        return bad(
-            "level_altitude_m",
-            format!("{} m must be finite", o.level_altitude_m),
         );
     }
     if o.chunk_size_bytes == 0 {
@@ -525,6 +564,11 @@ fn add_channels(out: &mut Out<'_>) -> Result<Channels, OutputError> {
             "foxglove.SceneUpdate",
             fx::SCENE_UPDATE_SCHEMA.as_bytes(),
             "/rocket/scene",
+        )?,
+        level: add(
+            "foxglove.SceneUpdate",
+            fx::SCENE_UPDATE_SCHEMA.as_bytes(),
+            "/rocket/level",
         )?,
         events: add("foxglove.Log", fx::LOG_SCHEMA.as_bytes(), "/events")?,
     })
@@ -614,11 +658,11 @@ fn write_attachment_and_metadata(
 }
 
 /// The readable text of an event.
-pub(crate) fn event_message(kind: EventKind, s: &Sample) -> String {
+pub(crate) fn event_message(kind: EventKind, s: &Sample, microgravity_altitude_m: f64) -> String {
     format!(
         "T+{:.2} s {}: altitude {:.3} km, speed {:.1} m/s, Q {:.2} kPa",
         s.t_s,
-        kind.label(),
+        crate::event_label(kind, microgravity_altitude_m),
         s.altitude_m / 1000.0,
         s.speed_m_s,
         s.dynamic_pressure_pa / 1000.0
@@ -630,17 +674,38 @@ mod tests {
     use super::*;
 
     #[test]
-    fn decimation_is_bounded_and_keeps_ends() {
-        let pts: Vec<_> = (0..2001)
-            .map(|i| Vector3::new(i as f64, 0.0, 0.0))
-            .collect();
-        for max in [2, 3, 10, 500, 2001, 5000] {
-            let d = decimate(&pts, max);
-            assert!(d.len() <= max.max(2), "max {max}: got {} points", d.len());
-            assert_eq!(d[0], pts[0]);
-            assert_eq!(d.last(), pts.last());
+    fn trail_is_bounded_keeps_ends_and_is_stable() {
+        for max in [2, 3, 10, 500] {
+            let mut g = FiniteGuard::new(NonFinitePolicy::Reject).unwrap();
+            let mut trail = Trail::new(max, 0);
+            let mut previous: Option<(usize, String)> = None;
+            for i in 0..2001 {
+                let p = Vector3::new(i as f64, 0.5, -1.0);
+                trail.push(&mut g, p).unwrap();
+                let pts: Vec<Value> =
+                    serde_json::from_str(&format!("[{}]", trail.points_json())).unwrap();
+                assert!(pts.len() <= max, "max {max}, {i}: {} points", pts.len());
+                assert_eq!(pts[0]["x"], 0.0);
+                assert_eq!(pts.last().unwrap()["x"], i as f64);
+                // every point kept is one of the states, in order
+                let xs: Vec<f64> = pts.iter().map(|p| p["x"].as_f64().unwrap()).collect();
+                assert!(xs.windows(2).all(|w| w[0] < w[1]), "{xs:?}");
+                // until the stride doubles the kept points repeat byte for byte
+                if let Some((stride, kept)) = &previous
+                    && *stride == trail.stride
+                {
+                    assert!(trail.kept_json.starts_with(kept.as_str()));
+                }
+                previous = Some((trail.stride, trail.kept_json.clone()));
+                if i >= max && max >= 3 {
+                    assert!(
+                        pts.len() >= max / 2,
+                        "max {max}, {i}: only {} points",
+                        pts.len()
+                    );
+                }
+            }
         }
-        assert_eq!(decimate(&pts[..5], 500).len(), 5);
     }
 
     #[test]

@@ -31,6 +31,8 @@ pub struct OwnedFlightRecord {
     pub guidance: String,
     /// Sun unit vector at launch, ECEF.
     pub sun_unit_ecef: Option<Vector3<f64>>,
+    /// The microgravity altitude, m.
+    pub microgravity_altitude_m: f64,
 }
 
 impl OwnedFlightRecord {
@@ -48,6 +50,7 @@ impl OwnedFlightRecord {
             earth: r.earth,
             guidance: r.guidance.to_string(),
             sun_unit_ecef: r.sun_unit_ecef,
+            microgravity_altitude_m: r.microgravity_altitude_m,
         }
     }
 
@@ -65,6 +68,7 @@ impl OwnedFlightRecord {
             earth: self.earth,
             guidance: &self.guidance,
             sun_unit_ecef: self.sun_unit_ecef,
+            microgravity_altitude_m: self.microgravity_altitude_m,
         }
     }
 }

@@ -1,6 +1,6 @@
 //! What a sink is given: one flight and its context.
 
-use dynamics::flight::{Flight, FlightEvent, Sample};
+use dynamics::flight::{EventKind, Flight, FlightEvent, Sample};
 use dynamics::{Earth, Epoch};
 use nalgebra::Vector3;
 
@@ -77,6 +77,33 @@ pub struct FlightRecord<'a> {
     pub guidance: &'a str,
     /// Unit vector towards the Sun at the launch epoch, ECEF components (sun-pointing flights).
     pub sun_unit_ecef: Option<Vector3<f64>>,
+    /// The flight model's microgravity altitude
+    /// (`dynamics::flight::FlightModel::microgravity_altitude_m`), m: the level drawn in the
+    /// scene and the altitude in the names of the microgravity events.
+    pub microgravity_altitude_m: f64,
+}
+
+/// An altitude in km as the labels print it: `100`, `85.5`.
+pub fn km_text(altitude_m: f64) -> String {
+    format!("{}", (altitude_m / 1000.0 * 1e6).round() / 1e6)
+}
+
+/// The name of an event as the writers print it: `EventKind::label`, except that the
+/// microgravity crossings name the flight's own microgravity altitude (`100 km up`, `85 km
+/// down`) rather than the label's fixed 100 km.
+pub fn event_label(
+    kind: EventKind,
+    microgravity_altitude_m: f64,
+) -> std::borrow::Cow<'static, str> {
+    match kind {
+        EventKind::MicrogravityStart => {
+            format!("{} km up", km_text(microgravity_altitude_m)).into()
+        }
+        EventKind::MicrogravityEnd => {
+            format!("{} km down", km_text(microgravity_altitude_m)).into()
+        }
+        other => other.label().into(),
+    }
 }
 
 /// One entry of a flight's timeline: a regular sample or a located event.

@@ -105,7 +105,7 @@ pub(crate) fn level_entity(
     e.texts.push(fx::text(
         g,
         &points[0],
-        &format!("{:.0} km", altitude_m / 1000.0),
+        &format!("{} km", crate::km_text(altitude_m)),
         14.0,
         Rgba(0.5, 0.75, 1.0, 1.0),
     )?);

@@ -12,6 +12,7 @@ const TOPICS: &[&str] = &[
     "/rocket/location",
     "/rocket/state",
     "/rocket/scene",
+    "/rocket/level",
     "/events",
 ];
 

@@ -132,6 +132,7 @@ fn every_message_validates_and_times_agree() {
         ("/rocket/location", "foxglove.LocationFix"),
         ("/rocket/state", "srocket.RocketState"),
         ("/rocket/scene", "foxglove.SceneUpdate"),
+        ("/rocket/level", "foxglove.SceneUpdate"),
         ("/events", "foxglove.Log"),
     ]
     .into_iter()
@@ -141,19 +142,22 @@ fn every_message_validates_and_times_agree() {
     let counts = &c.counts;
     let events = &c.events;
     println!("messages per topic: {counts:?}");
-    let n_states = flight.samples.len() + flight.events.len();
+    // one state per distinct time: liftoff shares t = 0 with the first sample, burnout t = 60 s
+    // with a sample
+    let mut times: Vec<f64> = flight.samples.iter().map(|s| s.t_s).collect();
+    times.extend(flight.events.iter().map(|e| e.sample.t_s));
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    let n_states = times.len();
+    assert_eq!(n_states, flight.samples.len() + flight.events.len() - 2);
     assert_eq!(counts["/rocket/state"], n_states);
     assert_eq!(counts["/rocket/location"], n_states);
     assert_eq!(counts["/tf"], n_states);
     assert_eq!(counts["/tf_static"], 1);
     assert_eq!(counts["/events"], flight.events.len());
-    // the scene at about 1 Hz: at most one per second of flight plus the final one
-    let duration = flight.events.last().unwrap().sample.t_s;
-    let scenes = counts["/rocket/scene"];
-    assert!(
-        scenes as f64 <= duration + 2.0 && scenes as f64 >= duration / 2.0 - 1.0,
-        "{scenes} scene updates for {duration} s"
-    );
+    // the scene with every state, the level once
+    assert_eq!(counts["/rocket/scene"], n_states);
+    assert_eq!(counts["/rocket/level"], 1);
     assert!(
         scene_max_points <= 500,
         "trajectory line of {scene_max_points} points > 500"
@@ -211,17 +215,23 @@ fn every_message_validates_and_times_agree() {
 fn scene_has_rocket_level_trajectory_and_sun() {
     let (_dir, bytes, _flight) = written_file();
     let mut last_scene = None;
+    let mut level = None;
     for m in MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
         if m.channel.topic == "/rocket/scene" {
             last_scene = Some(serde_json::from_slice::<Value>(&m.data).unwrap());
         }
+        if m.channel.topic == "/rocket/level" {
+            level = Some(serde_json::from_slice::<Value>(&m.data).unwrap());
+        }
     }
     let scene = last_scene.expect("scene messages");
+    let level = level.expect("level message");
     let ids: Vec<&str> = scene["entities"]
         .as_array()
         .unwrap()
         .iter()
+        .chain(level["entities"].as_array().unwrap())
         .map(|e| e["id"].as_str().unwrap())
         .collect();
     for id in [

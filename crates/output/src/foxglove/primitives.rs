@@ -13,7 +13,8 @@ use crate::finite::FiniteGuard;
 pub struct Rgba(pub f64, pub f64, pub f64, pub f64);
 
 impl Rgba {
-    fn json(self) -> Value {
+    /// `{r, g, b, a}`.
+    pub fn json(self) -> Value {
         json!({ "r": self.0, "g": self.1, "b": self.2, "a": self.3 })
     }
 }
@@ -202,4 +203,41 @@ pub fn scene_update(unix_nanos: u64, entities: Vec<Entity>) -> Value {
         "deletions": [],
         "entities": entities.into_iter().map(|e| e.json(unix_nanos)).collect::<Vec<_>>(),
     })
+}
+
+/// A `foxglove.SceneUpdate` of `entities` followed by one more entity, `id` in `frame_id` (not
+/// frame-locked, lifetime 0), holding a single line strip (identity pose, `thickness_px` screen
+/// pixels) whose points are `points_json`: already serialized `{x, y, z}` objects, comma
+/// separated. Written as text: the per-sample trail would otherwise be a large `Value` tree
+/// rebuilt at every sample. Field names and types as in the vendored `SceneUpdate.json`
+/// (`foxglove.SceneEntity`, `foxglove.LinePrimitive`).
+pub fn scene_update_with_strip(
+    unix_nanos: u64,
+    entities: Vec<Entity>,
+    id: &str,
+    frame_id: &str,
+    points_json: &str,
+    thickness_px: f64,
+    color: Rgba,
+) -> Vec<u8> {
+    use std::fmt::Write as _;
+    let (sec, nsec) = super::sec_nsec(unix_nanos);
+    let mut out = String::with_capacity(points_json.len() + 4096);
+    out.push_str("{\"deletions\":[],\"entities\":[");
+    for e in entities {
+        out.push_str(&e.json(unix_nanos).to_string());
+        out.push(',');
+    }
+    let _ = write!(
+        out,
+        "{{\"timestamp\":{{\"sec\":{sec},\"nsec\":{nsec}}},\"frame_id\":\"{frame_id}\",\
+         \"id\":\"{id}\",\"lifetime\":{{\"sec\":0,\"nsec\":0}},\"frame_locked\":false,\
+         \"metadata\":[],\"arrows\":[],\"cubes\":[],\"spheres\":[],\"cylinders\":[],\
+         \"lines\":[{{\"type\":{LINE_STRIP},\"pose\":{{\"position\":{{\"x\":0.0,\"y\":0.0,\"z\":0.0}},\
+         \"orientation\":{{\"x\":0.0,\"y\":0.0,\"z\":0.0,\"w\":1.0}}}},\"thickness\":{thickness_px:?},\
+         \"scale_invariant\":true,\"points\":[{points_json}],\"color\":{},\"colors\":[],\
+         \"indices\":[]}}],\"triangles\":[],\"texts\":[],\"models\":[]}}]}}",
+        color.json()
+    );
+    out.into_bytes()
 }

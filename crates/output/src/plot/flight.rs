@@ -125,7 +125,7 @@ pub fn plot_flight(path: impl AsRef<Path>, record: &FlightRecord<'_>) -> Result<
             detail: format!("{} samples and events: need at least 2", samples.len()),
         });
     }
-    let markers: Vec<(f64, &'static str)> = record
+    let markers: Vec<(f64, std::borrow::Cow<'static, str>)> = record
         .flight
         .events
         .iter()
@@ -138,7 +138,12 @@ pub fn plot_flight(path: impl AsRef<Path>, record: &FlightRecord<'_>) -> Result<
                     | EventKind::MicrogravityEnd
             )
         })
-        .map(|e| (e.sample.t_s, e.kind.label()))
+        .map(|e| {
+            (
+                e.sample.t_s,
+                crate::event_label(e.kind, record.microgravity_altitude_m),
+            )
+        })
         .collect();
     let t_range = padded_range(samples.iter().map(|s| s.t_s));
     let t_range = t_range.start.max(0.0)..t_range.end;
@@ -185,7 +190,7 @@ fn draw_panel(
     area: &DrawingArea<SVGBackend<'_>, Shift>,
     panel: &Panel,
     samples: &[&Sample],
-    markers: &[(f64, &'static str)],
+    markers: &[(f64, std::borrow::Cow<'static, str>)],
     label_markers: bool,
     t_range: Range<f64>,
 ) -> Result<(), OutputError> {

@@ -239,6 +239,7 @@ pub fn record<'a>(flight: &'a Flight, sizing: &'a [(String, String)]) -> FlightR
         },
         earth: dynamics::Earth::SPHERICAL,
         guidance: "sun-pointing",
+        microgravity_altitude_m: 100_000.0,
         sun_unit_ecef: Some(sun_ecef),
     }
 }

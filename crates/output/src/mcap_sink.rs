@@ -234,7 +234,7 @@ impl Trail {
             self.kept += 1;
         }
         self.latest_json.clear();
-        if i % self.stride != 0 {
+        if !i.is_multiple_of(self.stride) {
             Self::point_json(g, &p, &mut self.latest_json)?;
         }
         Ok(())

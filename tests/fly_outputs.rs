@@ -165,16 +165,20 @@ fn check_flight_dir(dir: &Path, events: &[&str]) -> (Value, McapContents) {
         }
     }
 
-    // the CSV: one row per state message, the events in the event column in order
+    // the CSV: one row per sample and per event, the events in the event column in order; the
+    // MCAP holds one state per distinct time (an event at a sample's time, liftoff at t = 0,
+    // shares its time step)
     let csv = std::fs::read_to_string(dir.join(format!("{NAME}.csv"))).unwrap();
     let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     assert_eq!(&header[..3], ["t_s", "event", "phase"], "CSV header");
     let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let mut distinct_t: Vec<&str> = rows.iter().map(|r| r[0]).collect();
+    distinct_t.dedup();
     assert_eq!(
-        rows.len(),
+        distinct_t.len(),
         c.counts["/rocket/state"],
-        "CSV rows vs MCAP state messages"
+        "CSV times vs MCAP state messages"
     );
     let mut last_t = f64::NEG_INFINITY;
     for r in &rows {

@@ -42,7 +42,8 @@ pub struct McapOptions {
     /// Scale factor of the rocket model in the 3D scene (a real 8 m rocket is invisible from
     /// 100 km away).
     pub model_scale: f64,
-    /// Largest number of points of the trajectory line strip (decimated beyond that, see
+    /// Largest number of points of the trajectory line strip, sent with every state (decimated
+    /// beyond that, see
     /// `Trail`).
     pub max_trajectory_points: usize,
     /// What to do with NaN or infinite values.
@@ -57,7 +58,7 @@ impl Default for McapOptions {
     fn default() -> Self {
         Self {
             model_scale: 200.0,
-            max_trajectory_points: 500,
+            max_trajectory_points: 128,
             non_finite: NonFinitePolicy::Reject,
             chunk_size_bytes: mcap::WriteOptions::DEFAULT_CHUNK_SIZE,
             zstd_level: 0,

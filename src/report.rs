@@ -390,6 +390,7 @@ pub fn write_flight(
     flight: &dynamics::flight::Flight,
     impact: Option<&ImpactJson>,
     q_alpha_limit_pa_deg: f64,
+    microgravity_altitude_m: f64,
 ) -> io::Result<()> {
     use dynamics::flight::EventKind;
     let s = &flight.summary;
@@ -405,7 +406,7 @@ pub fn write_flight(
         writeln!(
             w,
             "  {:<26} {:>9.2} {:>10.3} {:>10.1} {:>8.2} {:>9.2} {:>10.3}",
-            e.kind.label(),
+            output::event_label(e.kind, microgravity_altitude_m),
             x.t_s,
             x.altitude_m / 1e3,
             x.speed_m_s,
@@ -417,7 +418,11 @@ pub fn write_flight(
     writeln!(w, "Summary")?;
     writeln!(
         w,
-        "  microgravity time (> 100 km, engine off) {:>10.2} s",
+        "  {:<40} {:>10.2} s",
+        format!(
+            "microgravity time (> {} km, engine off)",
+            output::km_text(microgravity_altitude_m)
+        ),
         s.microgravity_s
     )?;
     if happened(EventKind::Apogee) {

@@ -90,6 +90,7 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
         &flight,
         impact,
         ctx.problem.space.max_q_alpha_total_pa_deg,
+        ctx.problem.scenario.model.microgravity_altitude_m,
     )?;
     writeln!(
         out,

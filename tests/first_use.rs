@@ -142,6 +142,12 @@ fn an_elevation_typed_in_radians_is_refused() {
     let (ran, out) = fly(tmp.path(), &file);
     ran.expect_code(2, "srocket fly at 1.466 deg elevation");
     assert!(
+        ran.stderr
+            .contains("warning: the launch elevation is 1.47 deg, below 10 deg"),
+        "a warning before the flight:\n{}",
+        ran.stderr
+    );
+    assert!(
         ran.stderr.contains("launch elevation 1.47 deg") && ran.stderr.contains("degrees"),
         "{}",
         ran.stderr

@@ -45,6 +45,7 @@ pub(super) fn fly(args: &FlyArgs) -> Result<()> {
         crate::staging::Staging::begin(&dir, &format!("srocket fly {}", args.mission.display()))?;
     let rate = ctx.mission.output.sample_rate_hz;
     let t_flight = std::time::Instant::now();
+    warn_low_elevation(ctx.mission.launch.elevation_rad);
     let flight = ctx.fly(&prepared, stop, Some(1.0 / rate))?;
     let flight_s = t_flight.elapsed().as_secs_f64();
     refuse_grounded(&ctx, &prepared, &flight)?;
@@ -146,6 +147,22 @@ fn warn_implausible(flight: &dynamics::flight::Flight) {
         eprintln!(
             "warning: the burnout speed {:.0} m/s is above the Earth's escape speed ({SURFACE_ESCAPE_SPEED_M_S:.0} m/s): no sounding rocket flies like this; check the thrust curve's units (N, not kN or mN) and the masses",
             s.burnout_speed_m_s
+        );
+    }
+}
+
+/// Below this launch elevation a sounding rocket is rarely flown (launchers set 70-88 deg; a
+/// value this low is more often a typo or radians), deg.
+const LOW_ELEVATION_DEG: f64 = 10.0;
+
+/// Says when the launch elevation is low enough to be a mistake (issue 18: `elevation_deg =
+/// 1.466`, 85 deg typed in radians); the flight is still flown and written.
+fn warn_low_elevation(elevation_rad: f64) {
+    let deg = elevation_rad.to_degrees();
+    if deg < LOW_ELEVATION_DEG {
+        eprintln!(
+            "warning: the launch elevation is {deg:.2} deg, below {LOW_ELEVATION_DEG:.0} deg: `launch.elevation_deg` is in degrees above the horizon (85 deg is {:.3} rad)",
+            85f64.to_radians()
         );
     }
 }

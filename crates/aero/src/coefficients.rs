@@ -29,8 +29,16 @@ impl BodyCoefficients {
     /// sideslip `beta_rad`. With the relative wind `(ca cb, sb, sa cb)` in body axes,
     /// n_W = (sa, 0, -ca) and h_W = (ca sb, -cb, sa sb) (both in body axes).
     pub fn to_wind(self, alpha_rad: f64, beta_rad: f64) -> WindCoefficients {
-        let (sa, ca) = alpha_rad.sin_cos();
-        let (sb, cb) = beta_rad.sin_cos();
+        self.to_wind_trig(alpha_rad.sin_cos(), beta_rad.sin_cos())
+    }
+
+    /// [`Self::to_wind`] from `(sin, cos)` of alpha and of beta (a table builder computes them
+    /// once per angle pair).
+    pub(crate) fn to_wind_trig(
+        self,
+        (sa, ca): (f64, f64),
+        (sb, cb): (f64, f64),
+    ) -> WindCoefficients {
         // force / (q S) in body axes
         let f = [-self.ca, self.cy, -self.cn];
         let v = [ca * cb, sb, sa * cb];

@@ -61,19 +61,13 @@ impl Predictor {
         alpha_rad: f64,
         beta_rad: f64,
     ) -> BodyCoefficients {
-        let (sa, ca) = alpha_rad.sin_cos();
-        let (sb, cb) = beta_rad.sin_cos();
-        // total angle of attack: cos(alpha_t) = cos a cos b (eq. 32)
-        let alpha_t = (ca * cb).clamp(-1.0, 1.0).acos();
-        let g = self.normal_over_sin(terms, alpha_t);
-        // crossflow components of the relative wind (sin b, sin a cos b); |.| = sin alpha_t.
-        BodyCoefficients {
-            ca: terms.pressure_axial + friction_axial,
-            cy: -g * sb,
-            cn: g * sa * cb,
-        }
+        let inc = Incidence::new(alpha_rad, beta_rad);
+        inc.body(
+            terms,
+            friction_axial,
+            self.normal_over_sin(terms, inc.alpha_t_rad),
+        )
     }
-
     /// Body-axis coefficients at `condition`.
     pub fn body_coefficients(&self, condition: FlightCondition) -> BodyCoefficients {
         let terms = self.mach_terms(condition.mach);
@@ -89,8 +83,11 @@ impl Predictor {
 
     /// Wind-axis coefficients on the full grid `mach` x `reynolds` x `alpha_rad` x `beta_rad`,
     /// in row-major order (Mach slowest, beta fastest): index
-    /// `((i_m * n_re + i_re) * n_alpha + i_alpha) * n_beta + i_beta`. Computes the Mach terms
-    /// once per Mach number and the friction once per (Mach, Reynolds) pair.
+    /// `((i_m * n_re + i_re) * n_alpha + i_alpha) * n_beta + i_beta`. The same numbers as
+    /// [`Self::coefficients`] point by point, with each part computed once where it is
+    /// constant: the trigonometry once per (alpha, beta), the Mach terms once per Mach number,
+    /// the normal force once per (Mach, alpha, beta) (it does not depend on the Reynolds
+    /// number), the friction once per (Mach, Reynolds).
     pub fn coefficients_grid(
         &self,
         mach: &[f64],
@@ -98,22 +95,66 @@ impl Predictor {
         alpha_rad: &[f64],
         beta_rad: &[f64],
     ) -> Vec<WindCoefficients> {
-        let mut out =
-            Vec::with_capacity(mach.len() * reynolds.len() * alpha_rad.len() * beta_rad.len());
+        let angles: Vec<Incidence> = alpha_rad
+            .iter()
+            .flat_map(|&a| beta_rad.iter().map(move |&b| Incidence::new(a, b)))
+            .collect();
+        let mut normal = vec![0.0; angles.len()];
+        let mut out = Vec::with_capacity(mach.len() * reynolds.len() * angles.len());
         for &m in mach {
             let terms = self.mach_terms(m);
+            for (g, inc) in normal.iter_mut().zip(&angles) {
+                *g = self.normal_over_sin(&terms, inc.alpha_t_rad);
+            }
             for &re in reynolds {
                 let friction = self.friction_axial(m, re);
-                for &a in alpha_rad {
-                    for &b in beta_rad {
-                        out.push(
-                            self.body_coefficients_with(&terms, friction, a, b)
-                                .to_wind(a, b),
-                        );
-                    }
+                for (&g, inc) in normal.iter().zip(&angles) {
+                    out.push(
+                        inc.body(&terms, friction, g)
+                            .to_wind_trig(inc.alpha, inc.beta),
+                    );
                 }
             }
         }
         out
+    }
+}
+
+/// The trigonometry of one (alpha, beta) pair.
+struct Incidence {
+    /// (sin, cos) of alpha.
+    alpha: (f64, f64),
+    /// (sin, cos) of beta.
+    beta: (f64, f64),
+    /// The total angle of attack: cos(alpha_t) = cos a cos b (eq. 32).
+    alpha_t_rad: f64,
+}
+
+impl Incidence {
+    fn new(alpha_rad: f64, beta_rad: f64) -> Self {
+        let (sa, ca) = alpha_rad.sin_cos();
+        let (sb, cb) = beta_rad.sin_cos();
+        Incidence {
+            alpha: (sa, ca),
+            beta: (sb, cb),
+            alpha_t_rad: (ca * cb).clamp(-1.0, 1.0).acos(),
+        }
+    }
+
+    /// Body-axis coefficients with the configuration's C_N,t / sin(alpha_t) `normal_over_sin`
+    /// at this incidence: the normal force along the crossflow components of the relative wind
+    /// (sin b, sin a cos b), whose magnitude is sin alpha_t.
+    fn body(
+        &self,
+        terms: &MachTerms,
+        friction_axial: f64,
+        normal_over_sin: f64,
+    ) -> BodyCoefficients {
+        let ((sa, _), (sb, cb)) = (self.alpha, self.beta);
+        BodyCoefficients {
+            ca: terms.pressure_axial + friction_axial,
+            cy: -normal_over_sin * sb,
+            cn: normal_over_sin * sa * cb,
+        }
     }
 }

@@ -244,6 +244,60 @@ impl SphericalState {
     }
 }
 
+/// The [`SphericalState`] of a state known by its ECEF position and Earth-relative velocity,
+/// converted the first time it is asked for: most right-hand sides of a flight never ask (the
+/// near-radial, sun-pointing, gravity-turn and pitch-program laws work with the vectors), and
+/// the conversion costs two arc tangents, two arc sines and a rotation. The same numbers as
+/// [`SphericalState::from_ecef`], which it calls.
+#[derive(Debug, Clone)]
+pub struct LazySpherical {
+    r_ecef_m: Vector3<f64>,
+    v_ecef_m_s: Vector3<f64>,
+    value: std::cell::OnceCell<SphericalState>,
+}
+
+impl LazySpherical {
+    /// The spherical state of ECEF position `r_ecef_m` and Earth-relative velocity
+    /// `v_ecef_m_s`, converted when first asked for.
+    pub fn of_ecef(r_ecef_m: Vector3<f64>, v_ecef_m_s: Vector3<f64>) -> Self {
+        LazySpherical {
+            r_ecef_m,
+            v_ecef_m_s,
+            value: std::cell::OnceCell::new(),
+        }
+    }
+
+    /// A state whose spherical variables are known (the spherical layout integrates them);
+    /// `r_ecef_m` and `v_ecef_m_s` are the same state in ECEF.
+    pub fn known(state: SphericalState, r_ecef_m: Vector3<f64>, v_ecef_m_s: Vector3<f64>) -> Self {
+        LazySpherical {
+            r_ecef_m,
+            v_ecef_m_s,
+            value: std::cell::OnceCell::from(state),
+        }
+    }
+
+    /// The spherical state.
+    pub fn get(&self) -> &SphericalState {
+        self.value
+            .get_or_init(|| SphericalState::from_ecef(&self.r_ecef_m, &self.v_ecef_m_s))
+    }
+
+    /// The radius, m, without the angles: `get().r_m`, the norm of the position until then.
+    pub fn r_m(&self) -> f64 {
+        match self.value.get() {
+            Some(s) => s.r_m,
+            None => self.r_ecef_m.norm(), // as `SphericalState::from_ecef` computes it
+        }
+    }
+}
+
+impl PartialEq for LazySpherical {
+    fn eq(&self, other: &Self) -> bool {
+        self.get() == other.get()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use crate::frames::{Dcm, SphericalState};
+use crate::frames::{Dcm, LazySpherical};
 
 /// Flight phase.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
@@ -145,7 +145,7 @@ impl AeroModel for Vacuum {
 }
 
 /// What a guidance law may look at.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct GuidanceInput {
     /// Time since liftoff, s.
     pub t_s: f64,
@@ -164,8 +164,9 @@ pub struct GuidanceInput {
     /// Velocity relative to the air (`v_rel_ecef_m_s` less the wind), ECEF, m/s: the same as
     /// `v_rel_ecef_m_s` without a wind.
     pub v_air_ecef_m_s: Vector3<f64>,
-    /// The relative state in the paper's spherical variables.
-    pub spherical: SphericalState,
+    /// The relative state in the paper's spherical variables (converted when first asked for:
+    /// `spherical.get()`).
+    pub spherical: LazySpherical,
     /// ECEF from ECI at this instant.
     pub dcm_ecef_from_eci: Dcm,
 }

@@ -219,7 +219,7 @@ impl NearRadial {
     /// The thrust angles the law commands, eq. (24): (alpha_T, beta_T = 0), rad.
     pub fn commanded_thrust_angles_rad(&self, input: &GuidanceInput) -> (f64, f64) {
         let e = self.commanded_elevation_rad(input.t_s, input.burn_time_s, input.phase);
-        (wrap_pi(e - input.spherical.gamma_rad), 0.0)
+        (wrap_pi(e - input.spherical.get().gamma_rad), 0.0)
     }
 
     /// Unit thrust (body x) direction in ECEF.
@@ -563,7 +563,7 @@ impl Guidance for GuidanceLaw {
 /// Thrust angles (alpha_T, beta_T) of eq. (20) that an attitude gives at a state: the body x
 /// axis expressed in the RV frame of the state.
 pub fn thrust_angles_of_attitude(dcm_ba_from_eci: &Dcm, input: &GuidanceInput) -> (f64, f64) {
-    let s = &input.spherical;
+    let s = input.spherical.get();
     let dcm_rv_from_eci =
         dcm_rv_from_ecef(s.lat_rad, s.lon_rad, s.zeta_rad, s.gamma_rad) * input.dcm_ecef_from_eci;
     let x_rv = dcm_rv_from_eci * (dcm_ba_from_eci.inverse() * Vector3::x());

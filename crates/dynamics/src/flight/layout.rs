@@ -11,10 +11,10 @@ use crate::angles::wrap_pi;
 use crate::earth::{Earth, Gravity, Shape};
 use crate::eom::{self, CartesianState, Forces, SphericalInputs, State};
 use crate::error::{DynamicsError, require};
-use crate::frames::SphericalState;
+use crate::frames::LazySpherical;
 
 /// A decoded state: the same quantities whatever the layout.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Decoded {
     /// Position relative to the Earth's centre, ECEF, m.
     pub r_ecef_m: Vector3<f64>,
@@ -24,7 +24,7 @@ pub struct Decoded {
     pub mass_kg: f64,
     /// The relative state in the paper's spherical variables, angles wrapped into the ranges
     /// of Table 3.
-    pub spherical: SphericalState,
+    pub spherical: LazySpherical,
 }
 
 impl Decoded {
@@ -34,7 +34,7 @@ impl Decoded {
         if earth.is_ellipsoid() {
             earth.altitude_m(&self.r_ecef_m)
         } else {
-            self.spherical.r_m - earth.radius_m
+            self.spherical.r_m() - earth.radius_m
         }
     }
 }
@@ -115,7 +115,7 @@ impl Layout for Cartesian {
     fn decode(y: &State) -> Decoded {
         let c = CartesianState::from_vector(y);
         Decoded {
-            spherical: SphericalState::from_ecef(&c.r_ecef_m, &c.v_rel_ecef_m_s),
+            spherical: LazySpherical::of_ecef(c.r_ecef_m, c.v_rel_ecef_m_s),
             r_ecef_m: c.r_ecef_m,
             v_rel_ecef_m_s: c.v_rel_ecef_m_s,
             mass_kg: c.mass_kg,
@@ -229,7 +229,7 @@ impl Layout for Spherical {
             r_ecef_m: r,
             v_rel_ecef_m_s: v,
             mass_kg: m,
-            spherical: s,
+            spherical: LazySpherical::known(s, r, v),
         }
     }
 

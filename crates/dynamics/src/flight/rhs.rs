@@ -233,7 +233,7 @@ impl<'a, L: Layout> Context<'a, L> {
 
     fn point_with(&self, seg: Segment, t_s: f64, y: &State, count: bool, lookup: bool) -> Point {
         let state = L::decode(y);
-        let (r, v, s) = (state.r_ecef_m, state.v_rel_ecef_m_s, state.spherical);
+        let (r, v) = (state.r_ecef_m, state.v_rel_ecef_m_s);
         let theta_g = eom::theta_g_rad(self.earth, self.theta_g0_rad, t_s);
         let dcm_ecef_from_eci = frames::dcm_ecef_from_eci(theta_g);
         let (r_eci, v_eci) = eom::eci_from_ecef(self.earth, theta_g, &r, &v);
@@ -247,7 +247,7 @@ impl<'a, L: Layout> Context<'a, L> {
             r_ecef_m: r,
             v_rel_ecef_m_s: v,
             v_air_ecef_m_s: v_air,
-            spherical: s,
+            spherical: state.spherical.clone(),
             dcm_ecef_from_eci,
         };
         let mut dcm_ba_from_eci = self.guidance.attitude(&input);

@@ -97,7 +97,7 @@ impl<L: Layout> Context<'_, L> {
     /// The derived quantities at `(t_s, y)` in segment `seg`.
     pub(super) fn sample(&self, seg: Segment, t_s: f64, y: &State) -> Sample {
         let p = self.point(seg, t_s, y, false);
-        let s = &p.state.spherical;
+        let s = p.state.spherical.get();
         let (a, _) = self.aero_always(seg, &p);
         let dcm_ba_from_ecef = p.forces.dcm_ba_from_ecef;
         let dcm_rv_from_ecef =

@@ -4,7 +4,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use dynamics::Epoch;
 use dynamics::angles::attitude_angles;
-use dynamics::frames::{SphericalState, dcm_ecef_from_eci, elevation_azimuth_from_up_east_north};
+use dynamics::frames::{
+    LazySpherical, SphericalState, dcm_ecef_from_eci, elevation_azimuth_from_up_east_north,
+};
 
 use super::*;
 
@@ -50,7 +52,7 @@ fn input(
         r_ecef_m: r_ecef,
         v_rel_ecef_m_s: v_rel,
         v_air_ecef_m_s: v_rel,
-        spherical: SphericalState::from_ecef(&r_ecef, &v_rel),
+        spherical: LazySpherical::of_ecef(r_ecef, v_rel),
         dcm_ecef_from_eci: dcm,
     }
 }
@@ -219,8 +221,10 @@ fn near_radial_vertical_velocity_uses_launch_heading() {
     s.gamma_rad = FRAC_PI_2;
     let inp = input(&l, 0.0, Phase::Powered, 55.0, s);
     let x_ecef = g.thrust_direction_ecef(&inp);
-    let lh =
-        dynamics::frames::dcm_lh_from_ecef(inp.spherical.lat_rad, inp.spherical.lon_rad) * x_ecef;
+    let lh = dynamics::frames::dcm_lh_from_ecef(
+        inp.spherical.get().lat_rad,
+        inp.spherical.get().lon_rad,
+    ) * x_ecef;
     let (el, az) = elevation_azimuth_from_up_east_north(&lh);
     assert!((el - l.elevation_rad).abs() < 1e-9, "elevation {el}");
     assert!((az - FRAC_PI_2).abs() < 1e-9, "azimuth {az}, expected east");

@@ -183,6 +183,45 @@ pub fn optimum_name(o: &Optimum) -> String {
     format!("optimum_{:.0}kg_{:.0}min", o.payload_kg, o.target_s / 60.0)
 }
 
+/// Writes an optimum's files into `dir`, named `name`: its flight to impact sampled at the
+/// mission's rate, with its plots and drag curve when `output.plots` and its MCAP log when
+/// `mcap` ([`write_flight`]).
+pub fn write_optimum(
+    ctx: &SearchContext,
+    o: &Optimum,
+    name: &str,
+    dir: &Path,
+    mcap: bool,
+) -> Result<()> {
+    let d = sizing::Design {
+        length_m: o.length_m,
+        diameter_m: o.diameter_m,
+        payload_kg: o.payload_kg,
+    };
+    let tables = ctx.tables(o.length_m, o.diameter_m)?;
+    let prepared = ctx.prepare_sized(&d, &tables)?;
+    let flight = fly_sampled(ctx, &prepared)?;
+    write_flight(ctx, &prepared, &flight, name, dir, mcap)?;
+    if ctx.mission.output.plots {
+        let machs: Vec<f64> = (0..=98).map(|i| 0.2 + 0.1 * i as f64).collect();
+        let re = 1e7;
+        let cds: Vec<f64> = machs
+            .iter()
+            .map(|&m| tables.vehicle.lookup(m, re, 0.0, 0.0).coefficients.cd)
+            .collect();
+        output::plot::plot_drag_curve(
+            dir.join(format!("{name}_drag.svg")),
+            &machs,
+            &cds,
+            &format!(
+                "C_D at zero incidence, Re = 1e7: l = {:.3} m, d = {:.4} m",
+                o.length_m, o.diameter_m
+            ),
+        )?;
+    }
+    Ok(())
+}
+
 /// Writes the plots and logs of a run into `dir`; returns notes for the user on what was not
 /// drawn and why.
 pub fn write_all(
@@ -195,42 +234,8 @@ pub fn write_all(
     let mut notes = Vec::new();
     let design = &ctx.mission.design;
     // The optima: state histories and controls (Figures 12-14), drag curve, MCAP.
-    optima.par_iter().try_for_each(|o| -> Result<()> {
-        let d = sizing::Design {
-            length_m: o.length_m,
-            diameter_m: o.diameter_m,
-            payload_kg: o.payload_kg,
-        };
-        let tables = ctx.tables(o.length_m, o.diameter_m)?;
-        let prepared = ctx.prepare_sized(&d, &tables)?;
-        let flight = fly_sampled(ctx, &prepared)?;
-        let name = optimum_name(o);
-        write_flight(
-            ctx,
-            &prepared,
-            &flight,
-            &name,
-            dir,
-            log != LogSelection::None,
-        )?;
-        if ctx.mission.output.plots {
-            let machs: Vec<f64> = (0..=98).map(|i| 0.2 + 0.1 * i as f64).collect();
-            let re = 1e7;
-            let cds: Vec<f64> = machs
-                .iter()
-                .map(|&m| tables.vehicle.lookup(m, re, 0.0, 0.0).coefficients.cd)
-                .collect();
-            output::plot::plot_drag_curve(
-                dir.join(format!("{name}_drag.svg")),
-                &machs,
-                &cds,
-                &format!(
-                    "C_D at zero incidence, Re = 1e7: l = {:.3} m, d = {:.4} m",
-                    o.length_m, o.diameter_m
-                ),
-            )?;
-        }
-        Ok(())
+    optima.par_iter().try_for_each(|o| {
+        write_optimum(ctx, o, &optimum_name(o), dir, log != LogSelection::None)
     })?;
     // The microgravity maps (Figures 9-11), one per payload: a contour map needs a grid, so a
     // search along one length or one diameter (a legitimate 1-D study) draws none.

@@ -18,14 +18,18 @@
 //!    ([`design::optimise_all_with`]).
 //! 2. **Confirmation.** At each robust optimum an independent, larger sample (the
 //!    dispersion's `runs` draws, from streams 2^32 + i of the seed) gives the probability with
-//!    Wilson's 95 % interval, and a control-variate estimate ([`confirm`]).
+//!    Wilson's 95 % interval, and a control-variate estimate ([`confirm`]). The nominal
+//!    optimum of the same (payload, target) is flown with the same draws, and both samples of
+//!    Delta T_mg are kept ([`distribution::Distribution`]).
 //!
 //! | module | holds |
 //! |---|---|
 //! | this one | the merit, the search, the confirmation |
 //! | [`estimate`] | the quantile, Wilson's interval, the control-variate estimator |
+//! | [`distribution`] | a confirmation sample of Delta T_mg, kept whole or thinned |
 //! | [`report`] | summary.json's `robust`, `robust.csv`, the terminal table |
 
+pub mod distribution;
 pub mod estimate;
 pub mod report;
 
@@ -41,6 +45,7 @@ use crate::mission::RobustDesign;
 use crate::mission::dispersion::{DispersionSpec, Draw, INPUTS};
 use crate::search::{NoOptimum, Optimum, SearchContext, SearchOutcome};
 
+use distribution::Distribution;
 use estimate::{Controlled, Interval, Z_95};
 
 /// The first stream of the confirmation sample: far from the search's streams 0..N, so the
@@ -306,6 +311,28 @@ pub struct Confirmation {
     pub linear_model: LinearModel,
     /// The (1 - p)-quantile of Delta T_mg over the confirmation draws, s.
     pub quantile_s: f64,
+    /// Delta T_mg over the confirmation draws.
+    #[serde(skip)]
+    pub distribution: Distribution,
+    /// The nominal optimum of the same (payload, target) flown with the same draws (None
+    /// without a nominal optimum).
+    pub nominal: Option<NominalConfirmation>,
+}
+
+/// The nominal optimum flown with a robust optimum's confirmation draws: why it falls short.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct NominalConfirmation {
+    /// Of the draws, reaching the target.
+    pub hits: u64,
+    /// Flights that failed (counted as no microgravity).
+    pub failures: u64,
+    /// The fraction reaching the target with Wilson's 95 % interval.
+    pub plain: Interval,
+    /// The (1 - p)-quantile of its Delta T_mg over the draws, s.
+    pub quantile_s: f64,
+    /// Its Delta T_mg over the draws.
+    #[serde(skip)]
+    pub distribution: Distribution,
 }
 
 impl Confirmation {
@@ -343,8 +370,8 @@ pub struct RobustOutcome {
     pub optima: Vec<RobustOptimum>,
     /// The targets no configuration reaches with the probability.
     pub unmet: Vec<NoOptimum>,
-    /// Flights flown by the robust search and its confirmation (the nominal search not
-    /// included).
+    /// Flights flown by the robust search and its confirmation (the nominal optima flown with
+    /// the confirmation's draws included, the nominal search not).
     pub flights: u64,
     /// Of them, failed (counted as no microgravity).
     pub failures: u64,
@@ -394,10 +421,23 @@ pub fn search(
                     payload_kg: o.payload_kg,
                 };
                 let (merit_s, empirical_s) = merit.quantiles_s(&evaluator, &design)?;
-                let confirmation = confirm(&flyer, &evaluator, spec, robust, &design, o.target_s)?;
                 let nominal = (nominal.optima.iter())
                     .find(|n| n.payload_kg == o.payload_kg && n.target_s == o.target_s)
                     .cloned();
+                let nominal_design = nominal.as_ref().map(|n| sizing::Design {
+                    length_m: n.length_m,
+                    diameter_m: n.diameter_m,
+                    payload_kg: n.payload_kg,
+                });
+                let confirmation = confirm(
+                    &flyer,
+                    &evaluator,
+                    spec,
+                    robust,
+                    &design,
+                    nominal_design.as_ref(),
+                    o.target_s,
+                )?;
                 optima.push(RobustOptimum {
                     optimum: *o,
                     nominal,
@@ -422,7 +462,8 @@ pub fn search(
 }
 
 /// The probability that `design` reaches `target_s`, from the dispersion's `runs` independent
-/// draws (streams [`CONFIRM_STREAM`] + i of the seed).
+/// draws (streams [`CONFIRM_STREAM`] + i of the seed); the nominal optimum `nominal_design`,
+/// when given, is flown with the same draws.
 ///
 /// The control variate: C = 1{T_lin(x) >= target}, where T_lin is Delta T_mg linearised in the
 /// deviations x at the undeviated flight (central differences at +-1 sigma of each normal
@@ -439,14 +480,33 @@ fn confirm(
     spec: &DispersionSpec,
     robust: RobustDesign,
     design: &sizing::Design,
+    nominal_design: Option<&sizing::Design>,
     target_s: f64,
 ) -> Result<Confirmation> {
+    let level = 1.0 - robust.target_probability;
     let failed_before = flyer.failures.load(Ordering::Relaxed);
     let draws: Vec<Deviations> = (0..spec.runs)
         .map(|i| draw(spec, spec.seed, CONFIRM_STREAM + i))
         .collect();
     let times = flyer.times(evaluator, &draws, design)?;
     let failures = flyer.failures.load(Ordering::Relaxed) - failed_before;
+    let nominal = match nominal_design {
+        None => None,
+        Some(n) => {
+            let failed_before = flyer.failures.load(Ordering::Relaxed);
+            let mut t = flyer.times(evaluator, &draws, n)?;
+            let hits = t.iter().filter(|&&v| v >= target_s).count() as u64;
+            t.sort_by(f64::total_cmp);
+            Some(NominalConfirmation {
+                hits,
+                failures: flyer.failures.load(Ordering::Relaxed) - failed_before,
+                plain: estimate::wilson(hits, spec.runs, Z_95),
+                // of every draw, before a large sample is thinned
+                quantile_s: estimate::quantile(&t, level),
+                distribution: Distribution::new(t),
+            })
+        }
+    };
     let linear_model = linearise(flyer, evaluator, spec, design)?;
     let y: Vec<bool> = times.iter().map(|&t| t >= target_s).collect();
     let c: Vec<bool> = (draws.iter())
@@ -454,7 +514,7 @@ fn confirm(
         .collect();
     let (control_mean, control_var) = control_mean(spec, &linear_model, target_s);
     let hits = y.iter().filter(|&&v| v).count() as u64;
-    let mut sorted = times.clone();
+    let mut sorted = times;
     sorted.sort_by(f64::total_cmp);
     Ok(Confirmation {
         runs: spec.runs,
@@ -464,7 +524,9 @@ fn confirm(
         controlled: estimate::control_variate(&y, &c, control_mean, control_var),
         control_mean,
         linear_model,
-        quantile_s: estimate::quantile(&sorted, 1.0 - robust.target_probability),
+        quantile_s: estimate::quantile(&sorted, level),
+        distribution: Distribution::new(sorted),
+        nominal,
     })
 }
 

@@ -1,16 +1,22 @@
 //! Robust design (`design.target_probability`): zero sigmas give the nominal optimum exactly, a
 //! higher probability never gives a smaller volume, the same seed gives the same answers on any
-//! number of threads, and `srocket check` names the new keys with their line, value and range.
+//! number of threads, `srocket check` names the new keys with their line, value and range, and
+//! `srocket run` writes each robust optimum's survival plot and its data (the confirmation's
+//! draws), its flight's plots and MCAP log, under names of their own.
 //!
 //! The searches run on a small version of `missions/malindi_sun_robust.toml`: one payload
-//! (50 kg), one target (600 s), a coarse grid around the optimum, 20 common draws and 100
-//! independent ones.
+//! (50 kg; two for the files), one target (600 s), a coarse grid around the optimum, 20 common
+//! draws and 100 independent ones.
 
 use std::path::{Path, PathBuf};
 
+use std::collections::BTreeSet;
+
+use serde_json::Value;
 use srocket::mission::Mission;
 use srocket::robust::{self, RobustOutcome};
 use srocket::search::{self, SearchContext};
+use testkit::mcap_check::check_mcap;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
@@ -96,6 +102,14 @@ fn regress_zero_sigmas_give_the_nominal_optimum_exactly() {
     );
     assert_eq!(r.optima[0].merit_s, n.evaluation.microgravity_s());
     assert_eq!(r.failures, 0);
+    // the nominal optimum flown with the confirmation's draws is the same rocket: same sample
+    let c = &r.optima[0].confirmation;
+    let nc = c
+        .nominal
+        .as_ref()
+        .expect("the nominal optimum flown with the draws");
+    assert_eq!(nc.distribution, c.distribution);
+    assert_eq!((nc.hits, nc.plain), (c.hits, c.plain));
 }
 
 #[test]
@@ -246,11 +260,12 @@ fn srocket_check_accepts_the_shipped_robust_mission() {
     );
 }
 
-#[test]
-fn run_writes_the_robust_table_summary_and_csv() {
+/// `srocket run` of the mission `text` into a temporary directory: (the directory, its output
+/// directory, stdout); panics with both streams unless it succeeds.
+fn run(text: &str) -> (tempfile::TempDir, PathBuf, String) {
     let tmp = tempfile::tempdir().unwrap();
     let mission = tmp.path().join("small_robust.toml");
-    std::fs::write(&mission, small(0.9, 20, 1.0)).unwrap();
+    std::fs::write(&mission, text).unwrap();
     let out_dir = tmp.path().join("out");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_srocket"))
         .arg("run")
@@ -261,12 +276,18 @@ fn run_writes_the_robust_table_summary_and_csv() {
         .env("SROCKET_CACHE_DIR", "")
         .output()
         .unwrap();
-    let so = String::from_utf8_lossy(&out.stdout);
+    let so = String::from_utf8_lossy(&out.stdout).into_owned();
     assert!(
         out.status.success(),
         "{so}{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    (tmp, out_dir, so)
+}
+
+#[test]
+fn run_writes_the_robust_table_summary_and_csv() {
+    let (_tmp, out_dir, so) = run(&small(0.9, 20, 1.0));
     assert!(
         so.contains("Robust optima: P(Delta T_mg >= target) >= 0.9"),
         "{so}"
@@ -305,6 +326,234 @@ fn run_writes_the_robust_table_summary_and_csv() {
         lines[1].split(',').count(),
         "{csv}"
     );
+}
+
+/// The small mission with two payloads, 50 and 100 kg: two robust optima.
+fn two_payloads(text: &str) -> String {
+    let from = "payloads_kg = [50.0]";
+    assert!(text.contains(from), "{from} in the small mission");
+    text.replace(from, "payloads_kg = [50.0, 100.0]")
+}
+
+fn read_summary(dir: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+/// The names in `dir`.
+fn entries(dir: &Path) -> BTreeSet<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect()
+}
+
+/// The names in a JSON array of strings.
+fn strings(v: &Value) -> Vec<String> {
+    (v.as_array().unwrap().iter())
+        .map(|s| s.as_str().unwrap().to_string())
+        .collect()
+}
+
+/// The nominal optima's files (plots on, MCAP logs of the optima): their stems are
+/// summary.json's flight names.
+fn nominal_files(summary: &Value) -> BTreeSet<String> {
+    let mut out = BTreeSet::new();
+    for o in summary["search"]["optima"].as_array().unwrap() {
+        let stem = o["flight"]["name"].as_str().unwrap();
+        for suffix in [".svg", "_track.svg", "_drag.svg", ".mcap"] {
+            out.insert(format!("{stem}{suffix}"));
+        }
+    }
+    out
+}
+
+/// The survival data of the robust optimum `o` (summary.json) are its confirmation's draws:
+/// every draw's Delta T_mg, sorted, for it and for the nominal optimum; the fractions reaching
+/// the target are the plain estimates, the (1 - p)-quantile is summary.json's; the plot
+/// shows those fractions, the target and p.
+fn check_survival(dir: &Path, o: &Value, p: f64) {
+    let stem = o["flight"]["name"].as_str().unwrap();
+    let prob = &o["probability"];
+    let target_s = o["target_s"].as_f64().unwrap();
+    let runs = prob["runs"].as_u64().unwrap();
+    let csv = std::fs::read_to_string(dir.join(format!("{stem}_survival.csv"))).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some(srocket::robust::outputs::SURVIVAL_CSV_HEADER),
+        "{stem}"
+    );
+    let rows: Vec<(u64, f64, f64)> = lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            assert_eq!(f.len(), 3, "{stem}: row `{l}`");
+            (
+                f[0].parse().unwrap(),
+                f[1].parse().unwrap(),
+                f[2].parse().unwrap(),
+            )
+        })
+        .collect();
+    // 100 draws: every one kept
+    assert_eq!(rows.len() as u64, runs, "{stem}: rows against the draws");
+    for (i, w) in rows.windows(2).enumerate() {
+        assert_eq!(w[0].0, i as u64, "{stem}: rank");
+        assert!(
+            w[0].1 <= w[1].1 && w[0].2 <= w[1].2,
+            "{stem}: not sorted at rank {i}"
+        );
+    }
+    let reach = |col: fn(&(u64, f64, f64)) -> f64| {
+        rows.iter().filter(|r| col(r) >= target_s).count() as u64
+    };
+    let (hits, nominal_hits) = (reach(|r| r.1), reach(|r| r.2));
+    let fraction = |k: u64| k as f64 / runs as f64;
+    assert_eq!(hits, prob["hits"].as_u64().unwrap(), "{stem}: hits");
+    assert_eq!(
+        fraction(hits),
+        prob["plain"]["estimate"].as_f64().unwrap(),
+        "{stem}: the plot's fraction reaching the target against the plain estimate"
+    );
+    let nominal = &prob["nominal"];
+    assert_eq!(nominal_hits, nominal["hits"].as_u64().unwrap(), "{stem}");
+    assert_eq!(
+        fraction(nominal_hits),
+        nominal["plain"]["estimate"].as_f64().unwrap(),
+        "{stem}: the nominal curve's fraction against its plain estimate"
+    );
+    // the nominal optimum sits on the target: it reaches it about half the time, the robust
+    // one with p (to within the 100 draws' sampling error)
+    assert!(
+        nominal_hits < hits,
+        "{stem}: expected the nominal optimum to reach the target in fewer than the robust \
+         one's {hits} of the same draws, got {nominal_hits}"
+    );
+    // Hyndman and Fan's definition 7 on the CSV's column
+    let h = (runs - 1) as f64 * (1.0 - p);
+    let (lo, frac) = (h.floor() as usize, h - h.floor());
+    let q = rows[lo].1 + frac * (rows[lo + 1].1 - rows[lo].1);
+    assert_eq!(q, prob["quantile_s"].as_f64().unwrap(), "{stem}: quantile");
+    let svg = std::fs::read_to_string(dir.join(format!("{stem}_survival.svg"))).unwrap();
+    for text in [
+        format!("{:.4} of the draws reach the target", fraction(hits)),
+        format!("same draws: {:.4}", fraction(nominal_hits)),
+        format!("target: Delta T_mg = {target_s:.0} s"),
+        format!("p = {p}"),
+        "microgravity time t, s".to_string(),
+        "fraction of the draws with Delta T_mg &gt;= t".to_string(),
+    ] {
+        assert!(
+            svg.contains(&text),
+            "{stem}_survival.svg: expected `{text}`"
+        );
+    }
+}
+
+#[test]
+fn run_writes_each_robust_optimum_survival_plot_flight_plots_and_mcap() {
+    let text = two_payloads(&small(0.9, 20, 1.0));
+    let (_tmp, dir, so) = run(&text);
+    let summary = read_summary(&dir);
+    let optima = summary["robust"]["optima"].as_array().unwrap();
+    assert_eq!(optima.len(), 2, "{}", summary["robust"]["unmet"]);
+    let nominal = nominal_files(&summary);
+    let mut robust = BTreeSet::new();
+    for o in optima {
+        let (m, t) = (
+            o["payload_kg"].as_f64().unwrap(),
+            o["target_s"].as_f64().unwrap(),
+        );
+        let stem = o["flight"]["name"].as_str().unwrap();
+        assert_eq!(stem, format!("robust_optimum_{m:.0}kg_{:.0}min", t / 60.0));
+        let files = strings(&o["files"]);
+        let expected: Vec<String> = [
+            "_survival.svg",
+            "_survival.csv",
+            ".svg",
+            "_track.svg",
+            "_drag.svg",
+            ".mcap",
+        ]
+        .iter()
+        .map(|s| format!("{stem}{s}"))
+        .collect();
+        assert_eq!(files, expected, "summary.json's files of {stem}");
+        assert!(
+            so.contains(&format!("  {}\n", files.join(" "))),
+            "stdout names the files of {stem}:\n{so}"
+        );
+        for f in &files {
+            let meta =
+                std::fs::symlink_metadata(dir.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+            assert!(meta.is_file() && meta.len() > 0, "{f}: {meta:?}");
+            robust.insert(f.clone());
+        }
+        check_survival(&dir, o, 0.9);
+        // the log is the robust vehicle's, flown to impact
+        let c = check_mcap(
+            &dir.join(format!("{stem}.mcap")),
+            &text,
+            "small_robust.toml",
+        );
+        for (meta, field) in [
+            ("design.length_m", "length_m"),
+            ("design.diameter_m", "diameter_m"),
+        ] {
+            let got: f64 = c.sizing[meta].parse().unwrap();
+            assert_eq!(got, o["robust"][field].as_f64().unwrap(), "{stem}: {meta}");
+        }
+        let last = c.events.last().map(|e| e.1.as_str()).unwrap_or("");
+        assert!(last.contains("impact"), "{stem}: last event `{last}`");
+    }
+    assert!(
+        robust.is_disjoint(&nominal),
+        "robust and nominal names meet: {:?}",
+        robust.intersection(&nominal).collect::<Vec<_>>()
+    );
+    // every file accounted for: none overwritten by another, nothing else written
+    let mut expected: BTreeSet<String> = [
+        ".srocket-output",
+        "summary.json",
+        "sweep.csv",
+        "robust.csv",
+        "microgravity_map_50kg.svg",
+        "microgravity_map_100kg.svg",
+    ]
+    .map(String::from)
+    .into();
+    expected.extend(nominal);
+    expected.extend(robust);
+    assert_eq!(entries(&dir), expected);
+}
+
+#[test]
+fn log_none_writes_no_robust_mcap() {
+    let from = "log = \"optima\"";
+    let text = small(0.9, 20, 1.0);
+    assert!(text.contains(from), "{from} in the small mission");
+    let (_tmp, dir, so) = run(&text.replace(from, "log = \"none\""));
+    let summary = read_summary(&dir);
+    let o = &summary["robust"]["optima"][0];
+    let stem = o["flight"]["name"].as_str().unwrap();
+    let files = strings(&o["files"]);
+    let expected: Vec<String> = [
+        "_survival.svg",
+        "_survival.csv",
+        ".svg",
+        "_track.svg",
+        "_drag.svg",
+    ]
+    .iter()
+    .map(|s| format!("{stem}{s}"))
+    .collect();
+    assert_eq!(files, expected, "summary.json's files of {stem}");
+    let all = entries(&dir);
+    for f in &files {
+        assert!(all.contains(f), "{f} missing: {all:?}");
+    }
+    let mcaps: Vec<&String> = all.iter().filter(|f| f.ends_with(".mcap")).collect();
+    assert!(mcaps.is_empty(), "log = \"none\" wrote {mcaps:?}");
+    assert!(!so.contains(".mcap"), "stdout names an MCAP log:\n{so}");
 }
 
 /// The shipped mission's six robust optima (README, "Robust design"), as run on 2026-12-25:

@@ -10,6 +10,8 @@ use crate::cli::RunArgs;
 use crate::error::bad;
 use crate::mission::{LogSelection, VehicleSpec};
 use crate::outputs::optimum_name;
+use crate::robust::RobustOutcome;
+use crate::robust::outputs::Written;
 use crate::robust::report::RobustJson;
 use crate::search::{Progress, SearchContext, SearchOutcome};
 use crate::summary::{GridFailureJson, OptimumJson, SearchJson, SummaryFile, Timing};
@@ -43,6 +45,14 @@ pub(super) fn run(args: &RunArgs) -> Result<()> {
     crate::outputs::write_sweep_csv(&staging.dir().join("sweep.csv"), &outcome.grid)?;
     let notes =
         crate::outputs::write_all(&ctx, &outcome.grid, &outcome.optima, staging.dir(), log)?;
+    let written = Written::of(&ctx, log);
+    let robust = match robust {
+        Some((r, spec_runs)) => {
+            crate::robust::outputs::write_all(&ctx, &r, staging.dir(), written)?;
+            Some(RobustJson::new(&r, spec_runs, written))
+        }
+        None => None,
+    };
     let timing = Timing {
         sweep_s: outcome.sweep_s,
         refinement_s: outcome.refinement_s,
@@ -69,6 +79,9 @@ pub(super) fn run(args: &RunArgs) -> Result<()> {
     for note in &notes {
         writeln!(out, "note: {note}")?;
     }
+    if let Some(r) = &robust {
+        crate::robust::report::write_files(&mut out, r, &dir)?;
+    }
     writeln!(out, "results in {}", dir.display())?;
     Ok(())
 }
@@ -93,12 +106,13 @@ fn search_with_progress(ctx: &SearchContext, quiet: bool) -> Result<SearchOutcom
     outcome
 }
 
-/// The robust search (`design.target_probability`), with a progress bar on its flights.
+/// The robust search (`design.target_probability`), with a progress bar on its flights; with
+/// the confirmation's draws per optimum (`dispersion.runs`).
 fn robust_with_progress(
     ctx: &SearchContext,
     outcome: &SearchOutcome,
     quiet: bool,
-) -> Result<Option<RobustJson>> {
+) -> Result<Option<(RobustOutcome, u64)>> {
     let (Some(robust), Some(spec)) = (ctx.mission.robust, &ctx.mission.dispersion) else {
         return Ok(None);
     };
@@ -114,7 +128,7 @@ fn robust_with_progress(
         },
     );
     bar.finish_and_clear();
-    Ok(Some(RobustJson::new(&r?, spec.runs, optimum_name)))
+    Ok(Some((r?, spec.runs)))
 }
 
 /// The `search` part of `summary.json`.

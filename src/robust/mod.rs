@@ -20,7 +20,8 @@
 //!    dispersion's `runs` draws, from streams 2^32 + i of the seed) gives the probability with
 //!    Wilson's 95 % interval, and a control-variate estimate ([`confirm`]). The nominal
 //!    optimum of the same (payload, target) is flown with the same draws, and both samples of
-//!    Delta T_mg are kept ([`distribution::Distribution`]).
+//!    Delta T_mg are kept ([`distribution::Distribution`]) for the plot of the two survival
+//!    curves ([`outputs`]).
 //!
 //! | module | holds |
 //! |---|---|
@@ -28,9 +29,13 @@
 //! | [`estimate`] | the quantile, Wilson's interval, the control-variate estimator |
 //! | [`distribution`] | a confirmation sample of Delta T_mg, kept whole or thinned |
 //! | [`report`] | summary.json's `robust`, `robust.csv`, the terminal table |
+//! | [`outputs`] | each robust optimum's files: its flight's plots and MCAP, the survival plot |
+//! | [`plot`] | the survival plot |
 
 pub mod distribution;
 pub mod estimate;
+pub mod outputs;
+mod plot;
 pub mod report;
 
 use std::sync::atomic::{AtomicU64, Ordering};

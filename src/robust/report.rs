@@ -1,5 +1,6 @@
 //! What the robust search leaves: summary.json's `robust` object, `robust.csv` (one row per
-//! (payload, target)) and the terminal table.
+//! (payload, target)), the terminal table and the list of each optimum's files
+//! ([`super::outputs`]).
 
 use std::io::{self, Write};
 use std::path::Path;
@@ -8,7 +9,8 @@ use anyhow::Result;
 use serde::Serialize;
 
 use super::estimate::{Controlled, Interval};
-use super::{LinearModel, RobustOptimum, RobustOutcome};
+use super::outputs::{Written, robust_name};
+use super::{LinearModel, NominalConfirmation, RobustOptimum, RobustOutcome};
 use crate::mission::dispersion::INPUTS;
 use crate::search::{ActiveConstraint, NoOptimum, Optimum};
 use crate::summary::FlightJson;
@@ -71,6 +73,8 @@ pub struct ProbabilityJson {
     /// The linear model of Delta T_mg behind the control: the undeviated Delta T_mg, s, and
     /// its slope per unit of each dispersed input.
     pub linear_model: LinearModelJson,
+    /// The nominal optimum flown with the same draws (null without one).
+    pub nominal: Option<NominalConfirmation>,
 }
 
 /// [`LinearModel`] with the inputs named.
@@ -117,8 +121,10 @@ pub struct RobustOptimumJson {
     /// Flights the refinement flew (every draw of every configuration, the final flight to
     /// impact included).
     pub refinement_flights: usize,
-    /// The robust optimum's undeviated flight to impact.
+    /// The robust optimum's undeviated flight to impact (its name is the stem of its files).
     pub flight: FlightJson,
+    /// The files written for this optimum, in the output directory.
+    pub files: Vec<String>,
 }
 
 /// summary.json's `robust`.
@@ -147,14 +153,14 @@ pub struct RobustJson {
 }
 
 impl RobustJson {
-    /// The JSON of a robust search; each optimum's flight named `name(optimum)`.
-    pub fn new(r: &RobustOutcome, confirm_runs: u64, name: impl Fn(&Optimum) -> String) -> Self {
+    /// The JSON of a robust search whose files are `written` ([`super::outputs`]).
+    pub fn new(r: &RobustOutcome, confirm_runs: u64, written: Written) -> Self {
         Self {
             target_probability: r.target_probability,
             search_runs: r.runs,
             confirm_runs,
             seed: r.seed,
-            optima: r.optima.iter().map(|o| optimum_json(o, &name)).collect(),
+            optima: r.optima.iter().map(|o| optimum_json(o, written)).collect(),
             unmet: r.unmet.clone(),
             flights: r.flights,
             failures: r.failures,
@@ -164,8 +170,9 @@ impl RobustJson {
     }
 }
 
-fn optimum_json(o: &RobustOptimum, name: &impl Fn(&Optimum) -> String) -> RobustOptimumJson {
+fn optimum_json(o: &RobustOptimum, written: Written) -> RobustOptimumJson {
     let c = &o.confirmation;
+    let stem = robust_name(&o.optimum);
     let best = c.best();
     let robust = ConfigurationJson::of(&o.optimum);
     let nominal = o.nominal.as_ref().map(ConfigurationJson::of);
@@ -195,12 +202,11 @@ fn optimum_json(o: &RobustOptimum, name: &impl Fn(&Optimum) -> String) -> Robust
             control_mean: c.control_mean,
             quantile_s: c.quantile_s,
             linear_model: LinearModelJson::of(&c.linear_model),
+            nominal: c.nominal.clone(),
         },
         refinement_flights: o.optimum.refinement_flights,
-        flight: FlightJson::of_evaluation(
-            format!("robust_{}", name(&o.optimum)),
-            &o.optimum.evaluation,
-        ),
+        files: written.files(&stem),
+        flight: FlightJson::of_evaluation(stem, &o.optimum.evaluation),
     }
 }
 
@@ -208,7 +214,8 @@ fn optimum_json(o: &RobustOptimum, name: &impl Fn(&Optimum) -> String) -> Robust
 pub const CSV_HEADER: &str = "payload_kg,target_s,target_probability,nominal_length_m,\
 nominal_diameter_m,nominal_volume_m3,robust_length_m,robust_diameter_m,robust_volume_m3,\
 volume_increase_pct,active,search_runs,search_quantile_s,confirm_runs,failures,probability,\
-ci95_low,ci95_high,method,plain_probability,plain_ci95_low,plain_ci95_high,flight_factor";
+ci95_low,ci95_high,method,plain_probability,plain_ci95_low,plain_ci95_high,flight_factor,\
+nominal_probability,nominal_ci95_low,nominal_ci95_high";
 
 /// Writes `robust.csv` (atomically).
 pub fn write_csv(path: &Path, r: &RobustJson) -> Result<()> {
@@ -219,7 +226,7 @@ pub fn write_csv(path: &Path, r: &RobustJson) -> Result<()> {
         let p = &o.probability;
         let n = o.nominal.as_ref();
         s.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             o.payload_kg,
             o.target_s,
             r.target_probability,
@@ -243,6 +250,9 @@ pub fn write_csv(path: &Path, r: &RobustJson) -> Result<()> {
             p.plain.low,
             p.plain.high,
             num(p.control_variate.map(|c| c.flight_factor)),
+            num(p.nominal.as_ref().map(|n| n.plain.estimate)),
+            num(p.nominal.as_ref().map(|n| n.plain.low)),
+            num(p.nominal.as_ref().map(|n| n.plain.high)),
         ));
     }
     output::atomic::write_bytes(path, s.as_bytes())?;
@@ -268,12 +278,13 @@ pub fn write_table(w: &mut impl Write, r: &RobustJson) -> io::Result<()> {
     )?;
     writeln!(
         w,
-        "  {:>6} {:>8} | {:>7} {:>7} {:>8} | {:>7} {:>7} {:>8} {:>7} | {:>9} {:>23} {:>7}",
+        "  {:>6} {:>8} | {:>7} {:>7} {:>8} {:>6} | {:>7} {:>7} {:>8} {:>7} | {:>9} {:>23} {:>7}",
         "m_U kg",
         "target s",
         "l m",
         "d m",
         "V m^3",
+        "P",
         "l m",
         "d m",
         "V m^3",
@@ -282,7 +293,7 @@ pub fn write_table(w: &mut impl Write, r: &RobustJson) -> io::Result<()> {
         "P (95 % CI)",
         "x flights",
     )?;
-    writeln!(w, "  {:>15} | {:^24} | {:^33} |", "", "nominal", "robust")?;
+    writeln!(w, "  {:>15} | {:^31} | {:^33} |", "", "nominal", "robust")?;
     for o in &r.optima {
         let p = &o.probability;
         let (nl, nd, nv) = o
@@ -291,14 +302,16 @@ pub fn write_table(w: &mut impl Write, r: &RobustJson) -> io::Result<()> {
             .map_or((f64::NAN, f64::NAN, f64::NAN), |n| {
                 (n.length_m, n.diameter_m, n.volume_m3)
             });
+        let np = p.nominal.as_ref().map_or(f64::NAN, |n| n.plain.estimate);
         writeln!(
             w,
-            "  {:>6.0} {:>8.0} | {:>7.3} {:>7.4} {:>8.4} | {:>7.3} {:>7.4} {:>8.4} {:>7.1} | {:>9.1} {:>7.4} [{:.4}, {:.4}] {:>7}{}",
+            "  {:>6.0} {:>8.0} | {:>7.3} {:>7.4} {:>8.4} {:>6.3} | {:>7.3} {:>7.4} {:>8.4} {:>7.1} | {:>9.1} {:>7.4} [{:.4}, {:.4}] {:>7}{}",
             o.payload_kg,
             o.target_s,
             nl,
             nd,
             nv,
+            np,
             o.robust.length_m,
             o.robust.diameter_m,
             o.robust.volume_m3,
@@ -325,14 +338,33 @@ pub fn write_table(w: &mut impl Write, r: &RobustJson) -> io::Result<()> {
     }
     writeln!(
         w,
-        "  q s: the (1 - p)-quantile of Delta T_mg over the common draws (control-variate \
-         corrected); x flights: the plain estimate would need that many times the independent \
-         draws for as narrow an interval as the control variate's"
+        "  nominal P: the fraction of the same independent draws in which the nominal optimum \
+         reaches the target; q s: the (1 - p)-quantile of Delta T_mg over the common draws \
+         (control-variate corrected); x flights: the plain estimate would need that many times \
+         the independent draws for as narrow an interval as the control variate's"
     )?;
     writeln!(
         w,
         "{} robust flights ({} failed) in {:.2} s search + {:.2} s confirmation",
         r.flights, r.failures, r.search_s, r.confirm_s
     )?;
+    Ok(())
+}
+
+/// The robust optima's files in `dir`, one line per optimum (the file names of
+/// summary.json's `files`).
+pub fn write_files(w: &mut impl Write, r: &RobustJson, dir: &Path) -> io::Result<()> {
+    if r.optima.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        w,
+        "robust optima's files in {} (<stem>_survival.*: Delta T_mg over the independent \
+         draws, robust and nominal optimum; the others: the robust vehicle's undeviated flight):",
+        dir.display()
+    )?;
+    for o in &r.optima {
+        writeln!(w, "  {}", o.files.join(" "))?;
+    }
     Ok(())
 }

@@ -437,8 +437,8 @@ fn check_survival(dir: &Path, o: &Value, p: f64) {
     for text in [
         format!("{:.4} of the draws reach the target", fraction(hits)),
         format!("same draws: {:.4}", fraction(nominal_hits)),
-        format!("target: Delta T_mg = {target_s:.0} s"),
-        format!("p = {p}"),
+        format!("target: Delta T_mg = {target_s:.0} s (dashed)"),
+        format!("p = {p} (dashed)"),
         "microgravity time t, s".to_string(),
         "fraction of the draws with Delta T_mg &gt;= t".to_string(),
     ] {

@@ -114,9 +114,18 @@ fn write_survival_rows(w: &mut dyn Write, o: &RobustOptimum) -> Result<()> {
 fn survival_plot(ctx: &SearchContext, r: &RobustOutcome, o: &RobustOptimum) -> SurvivalPlot {
     let c = &o.confirmation;
     let target_s = o.optimum.target_s;
+    // the reported estimate beside the plain fraction the curve shows, where they differ
+    let controlled = c.controlled.map_or(String::new(), |cv| {
+        let i = cv.interval;
+        format!(
+            " (control variate: {:.4} [{:.4}, {:.4}])",
+            i.estimate, i.low, i.high
+        )
+    });
     let robust = Curve {
         label: format!(
-            "robust optimum (l = {:.3} m, d = {:.4} m): {:.4} of the draws reach the target",
+            "robust optimum (l = {:.3} m, d = {:.4} m): {:.4} of the draws reach the \
+             target{controlled}",
             o.optimum.length_m, o.optimum.diameter_m, c.plain.estimate
         ),
         points: c.distribution.survival_points(PLOT_POINTS),

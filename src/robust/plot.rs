@@ -79,11 +79,16 @@ pub fn survival_svg(p: &SurvivalPlot) -> Result<String> {
     let hi = all_t().fold(p.target_s, f64::max);
     let pad = if hi > lo { 0.05 * (hi - lo) } else { 1.0 };
     let (x0, x1) = (lo - pad, hi + pad);
+    let gray = RGBColor(110, 110, 110);
+    // the legend below the chart, so that it never hides the curves where they cross the
+    // target and p
+    let mut legend: Vec<(String, ShapeStyle)> = Vec::new();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 600)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (900, 680)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(&root)
+        let (top, bottom) = root.split_vertically(580);
+        let mut chart = ChartBuilder::on(&top)
             .caption(&p.title, ("sans-serif", 18))
             .margin(15)
             .x_label_area_size(45)
@@ -105,11 +110,8 @@ pub fn survival_svg(p: &SurvivalPlot) -> Result<String> {
                     staircase(&c.points, x0, x1),
                     color.stroke_width(2),
                 ))
-                .map_err(err)?
-                .label(c.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2))
-                });
+                .map_err(err)?;
+            legend.push((c.label.clone(), color.stroke_width(2)));
         }
         chart
             .draw_series(DashedLineSeries::new(
@@ -118,10 +120,11 @@ pub fn survival_svg(p: &SurvivalPlot) -> Result<String> {
                 4,
                 BLACK.stroke_width(1),
             ))
-            .map_err(err)?
-            .label(format!("target: Delta T_mg = {:.0} s", p.target_s))
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 18, y)], BLACK));
-        let gray = RGBColor(110, 110, 110);
+            .map_err(err)?;
+        legend.push((
+            format!("target: Delta T_mg = {:.0} s (dashed)", p.target_s),
+            BLACK.stroke_width(1),
+        ));
         chart
             .draw_series(DashedLineSeries::new(
                 [(x0, p.target_probability), (x1, p.target_probability)],
@@ -129,16 +132,20 @@ pub fn survival_svg(p: &SurvivalPlot) -> Result<String> {
                 3,
                 gray.stroke_width(1),
             ))
-            .map_err(err)?
-            .label(format!("p = {}", p.target_probability))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], gray));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
             .map_err(err)?;
+        legend.push((
+            format!("p = {} (dashed)", p.target_probability),
+            gray.stroke_width(1),
+        ));
+        for (k, (label, style)) in legend.iter().enumerate() {
+            let y = 12 + 22 * k as i32;
+            bottom
+                .draw(&PathElement::new([(80, y), (104, y)], *style))
+                .map_err(err)?;
+            bottom
+                .draw(&Text::new(label.as_str(), (112, y - 7), ("sans-serif", 13)))
+                .map_err(err)?;
+        }
         root.present().map_err(err)?;
     }
     Ok(svg)
@@ -185,8 +192,8 @@ mod tests {
         for text in [
             "microgravity time t, s",
             "fraction of the draws with Delta T_mg &gt;= t",
-            "target: Delta T_mg = 600 s",
-            "p = 0.95",
+            "target: Delta T_mg = 600 s (dashed)",
+            "p = 0.95 (dashed)",
             "robust optimum",
             "nominal optimum",
         ] {

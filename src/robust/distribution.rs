@@ -6,8 +6,8 @@
 //! [`MAX_KEPT`] order statistics at evenly spaced ranks (the smallest and the largest among
 //! them). Every kept value is an exact order statistic with its rank, so the empirical survival
 //! function is exact at every kept value and, between two of them, off by at most one rank
-//! step, (n - 1)/(MAX_KEPT - 1) draws, below 1e-5 of the sample at 10^6 draws: far below the
-//! width of the probability's 95 % interval (about 4e-4 at 10^6 draws and p = 0.95).
+//! step, (n - 1)/(MAX_KEPT - 1) draws, 1.0e-5 of the sample at 10^6 draws: far below the
+//! width of the probability's 95 % interval (about 8.5e-4 at 10^6 draws and p = 0.95).
 
 /// At most this many values are kept per sample (0.8 MB of f64).
 pub const MAX_KEPT: usize = 100_000;

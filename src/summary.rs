@@ -4,7 +4,8 @@
 //! `mission_file`, `mission_text`, `guidance`, `specific_impulse_s` (sized vehicles), `sun`
 //! (sun-pointing guidance), `timing`, and then `flight` (fly: the flight) or `search` (run: the
 //! optima, each with its flight, the unmet targets and the grid; with `design.target_probability`
-//! also `robust`: both optima side by side and the probability). A flight is always the same
+//! also `robust`: both optima side by side, the probability, the nominal optimum's under the
+//! same draws and the names of each robust optimum's `files`). A flight is always the same
 //! object: `name`, `sizing`, `summary` (headline numbers, angles in degrees), `impact` and
 //! `events` (empty where only the headline numbers were kept).
 

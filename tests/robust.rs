@@ -527,33 +527,48 @@ fn run_writes_each_robust_optimum_survival_plot_flight_plots_and_mcap() {
 }
 
 #[test]
-fn log_none_writes_no_robust_mcap() {
-    let from = "log = \"optima\"";
+fn log_none_writes_no_robust_mcap_and_plots_false_no_robust_svg() {
     let text = small(0.9, 20, 1.0);
-    assert!(text.contains(from), "{from} in the small mission");
-    let (_tmp, dir, so) = run(&text.replace(from, "log = \"none\""));
-    let summary = read_summary(&dir);
-    let o = &summary["robust"]["optima"][0];
-    let stem = o["flight"]["name"].as_str().unwrap();
-    let files = strings(&o["files"]);
-    let expected: Vec<String> = [
-        "_survival.svg",
-        "_survival.csv",
-        ".svg",
-        "_track.svg",
-        "_drag.svg",
-    ]
-    .iter()
-    .map(|s| format!("{stem}{s}"))
-    .collect();
-    assert_eq!(files, expected, "summary.json's files of {stem}");
-    let all = entries(&dir);
-    for f in &files {
-        assert!(all.contains(f), "{f} missing: {all:?}");
+    for (key, from, to, suffixes) in [
+        (
+            "log",
+            "log = \"optima\"",
+            "log = \"none\"",
+            &[
+                "_survival.svg",
+                "_survival.csv",
+                ".svg",
+                "_track.svg",
+                "_drag.svg",
+            ][..],
+        ),
+        (
+            "plots",
+            "plots = true",
+            "plots = false",
+            &["_survival.csv", ".mcap"][..],
+        ),
+    ] {
+        assert!(text.contains(from), "{from} in the small mission");
+        let (_tmp, dir, so) = run(&text.replace(from, to));
+        let summary = read_summary(&dir);
+        let o = &summary["robust"]["optima"][0];
+        let stem = o["flight"]["name"].as_str().unwrap();
+        let files = strings(&o["files"]);
+        let expected: Vec<String> = suffixes.iter().map(|s| format!("{stem}{s}")).collect();
+        assert_eq!(files, expected, "{to}: summary.json's files of {stem}");
+        // exactly the listed robust files are written
+        let all = entries(&dir);
+        let written: BTreeSet<&String> = all.iter().filter(|f| f.starts_with("robust_")).collect();
+        assert_eq!(written, files.iter().collect(), "{to}: robust files");
+        let unwanted = if key == "log" { ".mcap" } else { ".svg" };
+        let found: Vec<&String> = all.iter().filter(|f| f.ends_with(unwanted)).collect();
+        assert!(found.is_empty(), "{to} wrote {found:?}");
+        assert!(
+            !so.contains(unwanted),
+            "{to}: stdout names a {unwanted} file:\n{so}"
+        );
     }
-    let mcaps: Vec<&String> = all.iter().filter(|f| f.ends_with(".mcap")).collect();
-    assert!(mcaps.is_empty(), "log = \"none\" wrote {mcaps:?}");
-    assert!(!so.contains(".mcap"), "stdout names an MCAP log:\n{so}");
 }
 
 /// The shipped mission's six robust optima (README, "Robust design"), as run on 2026-12-25:

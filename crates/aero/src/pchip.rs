@@ -54,12 +54,21 @@ pub(crate) struct Stencil {
     pub dl: Deriv,
     /// Derivative rule at the right knot.
     pub dr: Deriv,
+    /// The interval's left knot and length (what places a position in it).
+    x0: f64,
+    h: f64,
 }
 
 impl Stencil {
     /// The stencil of interval `i` of `knots` (strictly increasing, at least two knots) at
     /// `x` (inside the interval). Knots `i - 1 ..= i + 2` clipped to the axis are used.
     pub(crate) fn new(knots: &[f64], i: usize, x: f64) -> Self {
+        Self::interval(knots, i).at(x)
+    }
+
+    /// The stencil of interval `i` of `knots` without a position: everything that depends on
+    /// the knots alone (an axis makes one per interval, once), placed by [`Self::at`].
+    pub(crate) fn interval(knots: &[f64], i: usize) -> Self {
         let n_knots = knots.len();
         debug_assert!(n_knots >= 2 && i + 1 < n_knots);
         let first = i.saturating_sub(1);
@@ -72,15 +81,6 @@ impl Stencil {
             h[j] = knots[first + j + 1] - knots[first + j];
             inv_h[j] = 1.0 / h[j];
         }
-        let hi = h[left];
-        let t = (x - knots[i]) * inv_h[left];
-        let omt = 1.0 - t;
-        let basis = [
-            (1.0 + 2.0 * t) * omt * omt,
-            t * t * (3.0 - 2.0 * t),
-            hi * t * omt * omt,
-            hi * t * t * (t - 1.0),
-        ];
         let has_before = left >= 1;
         let has_after = left + 2 < n;
         let interior = |b: usize| Deriv::Interior {
@@ -112,10 +112,27 @@ impl Stencil {
             n,
             left,
             inv_h,
-            basis,
+            basis: [0.0; 4],
             dl,
             dr,
+            x0: knots[i],
+            h: h[left],
         }
+    }
+
+    /// This interval's stencil at `x` (inside the interval): the Hermite basis there.
+    #[inline(always)]
+    pub(crate) fn at(mut self, x: f64) -> Self {
+        let hi = self.h;
+        let t = (x - self.x0) * self.inv_h[self.left];
+        let omt = 1.0 - t;
+        self.basis = [
+            (1.0 + 2.0 * t) * omt * omt,
+            t * t * (3.0 - 2.0 * t),
+            hi * t * omt * omt,
+            hi * t * t * (t - 1.0),
+        ];
+        self
     }
 
     /// The single-knot stencil (axis of length one).
@@ -127,6 +144,8 @@ impl Stencil {
             basis: [1.0, 0.0, 0.0, 0.0],
             dl: Deriv::Linear(0),
             dr: Deriv::Linear(0),
+            x0: 0.0,
+            h: 0.0,
         }
     }
 

@@ -13,6 +13,8 @@ pub(super) struct Axis {
     pub(super) offset: Vec<usize>,
     /// For every knot: true for a mirrored (ghost) knot.
     pub(super) ghost: Vec<bool>,
+    /// For every interval: its stencil without a position (see [`Stencil::interval`]).
+    intervals: Vec<Stencil>,
     /// Clamp range in the interpolation coordinate.
     lo: f64,
     pub(super) hi: f64,
@@ -44,10 +46,14 @@ impl Axis {
             offset.push(i * stride);
             ghost.push(false);
         }
+        let intervals = (0..knots.len().saturating_sub(1))
+            .map(|i| Stencil::interval(&knots, i))
+            .collect();
         Axis {
             knots,
             offset,
             ghost,
+            intervals,
             lo: map(values[0]),
             hi: map(values[values.len() - 1]),
             exempt_single,
@@ -89,7 +95,7 @@ impl Axis {
             x
         };
         let i = pchip::interval(&self.knots, xc);
-        let st = Stencil::new(&self.knots, i, xc);
+        let st = self.intervals[i].at(xc);
         let first = i.saturating_sub(1);
         offs[..st.n].copy_from_slice(&self.offset[first..first + st.n]);
         ghosts[..st.n].copy_from_slice(&self.ghost[first..first + st.n]);

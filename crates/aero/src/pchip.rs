@@ -289,14 +289,23 @@ impl KnotRule {
     }
 
     /// The derivative of the data `values` (one value per knot of the axis) at the rule's knot.
-    #[inline(always)]
+    #[cfg(test)]
     pub(crate) fn apply(&self, values: &[f64]) -> f64 {
+        let line: Vec<[f64; 1]> = values.iter().map(|&v| [v]).collect();
+        self.apply_k(&line)[0]
+    }
+
+    /// [`Self::apply`] to `K` interleaved quantities at once.
+    #[inline(always)]
+    pub(crate) fn apply_k<const K: usize>(&self, values: &[[f64; K]]) -> [f64; K] {
         let v = &values[self.first..self.first + self.n];
-        let mut s = [0.0; 3];
-        for j in 0..self.n - 1 {
-            s[j] = (v[j + 1] - v[j]) * self.inv_h[j];
-        }
-        deriv(self.rule, &s)
+        std::array::from_fn(|k| {
+            let mut s = [0.0; 3];
+            for j in 0..self.n - 1 {
+                s[j] = (v[j + 1][k] - v[j][k]) * self.inv_h[j];
+            }
+            deriv(self.rule, &s)
+        })
     }
 }
 

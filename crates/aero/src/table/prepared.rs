@@ -116,16 +116,14 @@ pub(super) fn beta_derivatives(beta: &Axis, data: &[[f64; 3]], nb: usize) -> Vec
     let rules: Vec<pchip::KnotRule> = (first_real..n_ext)
         .map(|i| pchip::KnotRule::new(&beta.knots, i))
         .collect();
-    let mut line = vec![0.0; n_ext];
+    let mut line = vec![[0.0; 3]; n_ext];
     for start in (0..data.len()).step_by(nb) {
-        for k in 0..3 {
-            for (j, y) in line.iter_mut().enumerate() {
-                let v = data[start + beta.offset[j]][k];
-                *y = if beta.ghost[j] && k == 2 { -v } else { v };
-            }
-            for (ib, rule) in rules.iter().enumerate() {
-                out[start + ib][k] = rule.apply(&line);
-            }
+        for (j, y) in line.iter_mut().enumerate() {
+            let [cd, cl, cq] = data[start + beta.offset[j]];
+            *y = [cd, cl, if beta.ghost[j] { -cq } else { cq }];
+        }
+        for (ib, rule) in rules.iter().enumerate() {
+            out[start + ib] = rule.apply_k(&line);
         }
     }
     out

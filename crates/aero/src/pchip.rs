@@ -299,13 +299,15 @@ impl KnotRule {
     #[inline(always)]
     pub(crate) fn apply_k<const K: usize>(&self, values: &[[f64; K]]) -> [f64; K] {
         let v = &values[self.first..self.first + self.n];
-        std::array::from_fn(|k| {
+        let mut out = [0.0; K];
+        for (k, d) in out.iter_mut().enumerate() {
             let mut s = [0.0; 3];
             for j in 0..self.n - 1 {
                 s[j] = (v[j + 1][k] - v[j][k]) * self.inv_h[j];
             }
-            deriv(self.rule, &s)
-        })
+            *d = deriv(self.rule, &s);
+        }
+        out
     }
 }
 

@@ -193,13 +193,7 @@ pub fn write_optimum(
     dir: &Path,
     mcap: bool,
 ) -> Result<()> {
-    let d = sizing::Design {
-        length_m: o.length_m,
-        diameter_m: o.diameter_m,
-        payload_kg: o.payload_kg,
-    };
-    let tables = ctx.tables(o.length_m, o.diameter_m)?;
-    let prepared = ctx.prepare_sized(&d, &tables)?;
+    let (tables, prepared) = ctx.prepare_design(o.length_m, o.diameter_m, o.payload_kg)?;
     let flight = fly_sampled(ctx, &prepared)?;
     write_flight(ctx, &prepared, &flight, name, dir, mcap)?;
     if ctx.mission.output.plots {
@@ -298,13 +292,7 @@ pub fn write_all(
         grid.par_iter()
             .filter(|p| p.outcome.is_ok())
             .try_for_each(|p| -> Result<()> {
-                let d = sizing::Design {
-                    length_m: p.length_m,
-                    diameter_m: p.diameter_m,
-                    payload_kg: p.payload_kg,
-                };
-                let tables = ctx.tables(p.length_m, p.diameter_m)?;
-                let prepared = ctx.prepare_sized(&d, &tables)?;
+                let (_, prepared) = ctx.prepare_design(p.length_m, p.diameter_m, p.payload_kg)?;
                 let flight = ctx.fly(&prepared, StopAt::Impact, Some(1.0 / rate))?;
                 let name = format!(
                     "l{:.2}_d{:.2}_{:.0}kg",

@@ -133,6 +133,23 @@ impl SearchContext {
         Ok(self.evaluator().tables(length_m, diameter_m)?)
     }
 
+    /// The sized vehicle of (l, d, m_U) and its tables.
+    pub fn prepare_design(
+        &self,
+        length_m: f64,
+        diameter_m: f64,
+        payload_kg: f64,
+    ) -> Result<(Tables, Prepared)> {
+        let design = sizing::Design {
+            length_m,
+            diameter_m,
+            payload_kg,
+        };
+        let tables = self.tables(length_m, diameter_m)?;
+        let prepared = self.prepare_sized(&design, &tables)?;
+        Ok((tables, prepared))
+    }
+
     /// A sized vehicle with its tables.
     pub fn prepare_sized(&self, design: &sizing::Design, tables: &Tables) -> Result<Prepared> {
         let p = self.evaluator().prepare(design, tables)?;
@@ -180,8 +197,7 @@ impl SearchContext {
                 };
                 sizing::size(&design, self.coefficients())
                     .map_err(crate::error::BadInput::from_error)?;
-                let tables = self.tables(l, d)?;
-                self.prepare_sized(&design, &tables)
+                Ok(self.prepare_design(l, d, m)?.1)
             }
             VehicleSpec::Explicit(e) => {
                 if length_m.is_some() || diameter_m.is_some() || payload_kg.is_some() {

@@ -9,12 +9,14 @@
 # Environment: VIEWER_CACHE (default ~/.cache/srocket-viewer: tools, Lichtblick source and
 # build), LICHTBLICK_SRC (an existing Lichtblick checkout to build or reuse instead of cloning),
 # LICHTBLICK_REF (tag to clone, default v1.28.1), PORT (default 8765), CHROMIUM (default
-# /usr/bin/chromium), SETTLE_MS (wait before each screenshot, default 20000).
+# /usr/bin/chromium), SETTLE_MS (wait before each screenshot, default 20000), SHOTS_AT_MS (a
+# series of screenshots per seek time instead, at these comma-separated times after loading),
+# LAYOUT (another layout file), LOG_RANGES=1 (log the viewer's reads of the file).
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
-[ $# -ge 1 ] || { sed -n 2,14p "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,16p "$0"; exit 2; }
 mcap=$(realpath "$1")
 out=$(realpath -m "${2:-screenshots}")
 shift $(( $# >= 2 ? 2 : 1 ))
@@ -84,7 +86,7 @@ fi
 served=$(mktemp -d)
 trap 'kill $server 2>/dev/null || true; rm -rf "$served"' EXIT
 ln -s "$mcap" "$served/flight.mcap"
-ln -s "$repo/foxglove/srocket-layout.json" "$served/layout.json"
+ln -s "$(realpath "${LAYOUT:-$repo/foxglove/srocket-layout.json}")" "$served/layout.json"
 node "$here/serve.mjs" "$src/web/.webpack" "$port" "$served" &
 server=$!
 sleep 1

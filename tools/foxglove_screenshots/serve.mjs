@@ -7,6 +7,7 @@ import { createServer } from "node:http";
 import { extname, join, normalize } from "node:path";
 
 const [root, port, extra] = [process.argv[2], Number(process.argv[3] ?? 8765), process.argv[4]];
+const logRanges = process.env.LOG_RANGES === "1";
 const types = {
   ".html": "text/html",
   ".js": "text/javascript",
@@ -44,6 +45,10 @@ createServer((req, res) => {
     return;
   }
   const m = /^bytes=(\d*)-(\d*)$/.exec(req.headers.range ?? "");
+  if (logRanges && rel.startsWith("/srocket/")) {
+    // LOG_RANGES=1: how the viewer reads the file (time, path, byte range)
+    console.log(`${new Date().toISOString()} ${req.method} ${rel} ${req.headers.range ?? "all"}`);
+  }
   if (m) {
     const start = m[1] === "" ? Math.max(0, st.size - Number(m[2])) : Number(m[1]);
     const end = m[1] !== "" && m[2] !== "" ? Math.min(Number(m[2]), st.size - 1) : st.size - 1;

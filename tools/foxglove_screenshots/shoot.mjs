@@ -47,6 +47,12 @@ const context = await chromium.launchPersistentContext(userDataDir, {
   ],
 });
 const epochMs = Date.parse(epochIso);
+// SHOTS_AT_MS="2000,5000,10000": a series of screenshots per seek time, at these times after the
+// page started loading (how fast the panels fill), instead of one after SETTLE_MS
+const shotsAtMs = (process.env.SHOTS_AT_MS ?? "")
+  .split(",")
+  .filter((x) => x.trim() !== "")
+  .map(Number);
 for (const t of times) {
   const at = new Date(epochMs + Number(t) * 1000).toISOString();
   const url =
@@ -56,12 +62,24 @@ for (const t of times) {
   page.on("console", (m) => {
     if (m.type() === "error") console.log(`[t=${t}] console: ${m.text()}`);
   });
+  const loaded = Date.now();
   await page.goto(url, { waitUntil: "load", timeout: 120_000 });
-  // let the file's summary load, the layout apply and the panels draw
-  await page.waitForTimeout(Number(process.env.SETTLE_MS ?? 20_000));
-  const file = join(outDir, `seek_t${String(t).padStart(4, "0")}s.png`);
-  await page.screenshot({ path: file });
-  console.log(`t = ${t} s (${at}): ${file}`);
+  const name = `seek_t${String(t).padStart(4, "0")}s`;
+  if (shotsAtMs.length > 0) {
+    // a series: one screenshot at each of SHOTS_AT_MS after the page started loading
+    for (const ms of shotsAtMs) {
+      await page.waitForTimeout(Math.max(0, ms - (Date.now() - loaded)));
+      const file = join(outDir, `${name}_after${String(ms).padStart(6, "0")}ms.png`);
+      await page.screenshot({ path: file });
+      console.log(`t = ${t} s, ${Date.now() - loaded} ms after loading: ${file}`);
+    }
+  } else {
+    // let the file's summary load, the layout apply and the panels draw
+    await page.waitForTimeout(Number(process.env.SETTLE_MS ?? 20_000));
+    const file = join(outDir, `${name}.png`);
+    await page.screenshot({ path: file });
+    console.log(`t = ${t} s (${at}): ${file}`);
+  }
   await page.close();
 }
 await context.close();

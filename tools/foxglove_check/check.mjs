@@ -67,7 +67,7 @@ for (const [topic, list] of [...byTopic].sort()) {
 }
 
 // timestamps as the viewer sees them: {sec, nsec} equal to the log time
-for (const topic of ["/tf", "/tf_static", "/rocket/location", "/rocket/state"]) {
+for (const topic of ["/tf", "/tf_static", "/rocket/location", "/rocket/state", "/rocket/plot", "/events/list"]) {
   for (const { logTime, msg } of byTopic.get(topic) ?? []) {
     const stamps = topic === "/tf" ? msg.transforms.map((t) => t.timestamp) : [msg.timestamp];
     for (const t of stamps) {
@@ -100,6 +100,8 @@ for (const { logTime, msg } of byTopic.get("/rocket/scene") ?? []) {
     rocket.frame_locked === true &&
     rocket.cylinders.length >= 1 &&
     rocket.cylinders.every((c) => c.size.z > 0 && c.color.a > 0) &&
+    rocket.lines.length === 1 &&
+    rocket.lines[0].scale_invariant === true &&
     head?.frame_id === "map" &&
     head.lines.length === 1 &&
     head.lines[0].points.length === 2;
@@ -108,6 +110,25 @@ for (const { logTime, msg } of byTopic.get("/rocket/scene") ?? []) {
     break;
   }
 }
+
+// the rocket's label, once, frame-locked in rocket_enu, of fixed size on the screen
+const marker = byTopic.get("/rocket/marker")?.[0]?.msg?.entities?.[0];
+if (marker?.frame_id !== "rocket_enu" || marker.texts?.[0]?.scale_invariant !== true) {
+  fail(`/rocket/marker: ${JSON.stringify(marker).slice(0, 300)}`);
+}
+// the event list: the k-th message lists the first k events of /events, in the columns'
+// order time, event, detail (a Table panel's columns follow the decoded keys)
+const logs = byTopic.get("/events") ?? [];
+const lists = byTopic.get("/events/list") ?? [];
+if (lists.length !== logs.length) fail(`${lists.length} /events/list for ${logs.length} /events`);
+lists.forEach(({ msg }, k) => {
+  const rows = msg.events;
+  if (rows.length !== k + 1) fail(`/events/list ${k}: ${rows.length} rows`);
+  const keys = Object.keys(rows[0] ?? {}).join(",");
+  if (keys !== "time,event,detail") fail(`/events/list ${k}: columns ${keys}`);
+  const last = rows[rows.length - 1];
+  if (!logs[k]?.msg.message.includes(last.event)) fail(`/events/list ${k}: ${last.event} not logged`);
+});
 
 // every message path of the layout: the strings that start with a topic, and the 3D panel's
 // topic keys (not its `publish` settings: the topics a click would publish on)
@@ -192,20 +213,27 @@ for (const p of [...paths].sort()) {
   let summary = `${values.length} of ${list.length} messages`;
   if (parsed.messagePath.length > 0) {
     const nums = values.filter((v) => typeof v === "number" && Number.isFinite(v));
+    const arrays = values.filter((v) => Array.isArray(v) && v.length > 0);
     if (values.length === 0) fail(`${p}: selects no message`);
-    else if (nums.length !== values.length) fail(`${p}: ${values.length - nums.length} values not finite numbers`);
+    else if (leaf?.isArray && arrays.length === values.length) {
+      const n = arrays.map((a) => a.length);
+      summary += `, arrays of ${Math.min(...n)} to ${Math.max(...n)} ${leaf.type}`;
+    } else if (nums.length !== values.length) fail(`${p}: ${values.length - nums.length} values not finite numbers`);
     else summary += `, ${leaf?.type} from ${Math.min(...nums).toPrecision(6)} to ${Math.max(...nums).toPrecision(6)}`;
   }
   console.log(`path ${p}: topic ${parsed.topicName}${parts ? ", parts " + parts : ""}; ${summary}`);
 }
-// the two Q plots split the states: every state in exactly one of them
-const up = parseMessagePath("/rocket/state{leg==0}.dynamic_pressure_kpa");
-const down = parseMessagePath("/rocket/state{leg==1}.dynamic_pressure_kpa");
-const states = byTopic.get("/rocket/state") ?? [];
-const inLeg = (f) => states.filter(({ msg }) => compare(get(msg, f.path), f.operator, f.value)).length;
-const nUp = inLeg(up.messagePath[0]);
-const nDown = inLeg(down.messagePath[0]);
-console.log(`leg filters: ${nUp} ascent + ${nDown} descent states of ${states.length}`);
-if (nUp + nDown !== states.length || nUp === 0 || nDown === 0) fail("leg filters do not split the states");
+// the two Q plots split the messages of their topic (and of /rocket/state): every one in
+// exactly one of them
+for (const topic of ["/rocket/plot", "/rocket/state"]) {
+  const up = parseMessagePath(`${topic}{leg==0}.dynamic_pressure_kpa`);
+  const down = parseMessagePath(`${topic}{leg==1}.dynamic_pressure_kpa`);
+  const states = byTopic.get(topic) ?? [];
+  const inLeg = (f) => states.filter(({ msg }) => compare(get(msg, f.path), f.operator, f.value)).length;
+  const nUp = inLeg(up.messagePath[0]);
+  const nDown = inLeg(down.messagePath[0]);
+  console.log(`leg filters on ${topic}: ${nUp} ascent + ${nDown} descent of ${states.length}`);
+  if (nUp + nDown !== states.length || nUp === 0 || nDown === 0) fail(`leg filters do not split ${topic}`);
+}
 console.log(failures === 0 ? "OK" : `${failures} failures`);
 process.exit(failures === 0 ? 0 : 1);

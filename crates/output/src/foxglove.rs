@@ -17,12 +17,14 @@
 //! One job per module: `state` (the `srocket.RocketState` fields and schemas), `json` (times,
 //! vectors, quaternions), `writer` (JSON numbers and times straight into a buffer), `proto`
 //! (protobuf fields straight into a buffer), `proto_json` (JSON values encoded through a
-//! descriptor), `messages` (frame transforms, location fixes, logs, rocket states),
+//! descriptor), `messages` (frame transforms, location fixes, logs, rocket states), `plot_state` (the
+//! compact `srocket.PlotState` of `/rocket/plot`),
 //! `primitives` (scene entities and their primitives), `scene_proto` (the per-state scene in
 //! protobuf); the vendored schemas are here.
 
 mod json;
 mod messages;
+mod plot_state;
 mod primitives;
 mod proto;
 mod proto_json;
@@ -37,6 +39,7 @@ pub use messages::{
     LOG_LEVEL_INFO, LOG_LEVEL_WARNING, frame_transform, frame_transforms, leg_number, location_fix,
     log, phase_number, rocket_state,
 };
+pub use plot_state::{PLOT_FIELDS, plot_descriptor_set, plot_schema, plot_state};
 pub use primitives::{
     Entity, LINE_LOOP, LINE_STRIP, Rgba, SceneJson, arrow, arrow_sized, cylinder, line, pose_json,
     scene_update, text, triangles,
@@ -61,6 +64,8 @@ pub const LOG_SCHEMA: &str = include_str!("../../../foxglove/schemas/Log.json");
 pub const SCENE_UPDATE_SCHEMA: &str = include_str!("../../../foxglove/schemas/SceneUpdate.json");
 /// Name of srocket's state schema.
 pub const STATE_SCHEMA_NAME: &str = "srocket.RocketState";
+/// Name of srocket's plot schema (`/rocket/plot`).
+pub const PLOT_SCHEMA_NAME: &str = "srocket.PlotState";
 /// `foxglove.FrameTransform` protobuf descriptor set (vendored, `foxglove/proto/`).
 pub const FRAME_TRANSFORM_DESCRIPTOR: &[u8] =
     include_bytes!("../../../foxglove/proto/FrameTransform.bin");

@@ -2,7 +2,7 @@
 //!
 //! Topics (every message's `timestamp` equals its log time, the launch epoch plus the time since
 //! liftoff). The per-state topics (`/tf`, `/tf_static`, `/rocket/location`, `/rocket/state`,
-//! `/rocket/scene`) are protobuf with `google.protobuf.FileDescriptorSet` schemas (the Foxglove
+//! `/rocket/plot`, `/rocket/scene`) are protobuf with `google.protobuf.FileDescriptorSet` schemas (the Foxglove
 //! SDK's encoding; vendored `foxglove/proto/`, see `foxglove.rs`), the other scenes and the log JSON
 //! with `jsonschema` schemas (vendored `foxglove/schemas/`):
 //!
@@ -12,9 +12,12 @@
 //! | `/tf` | `foxglove.FrameTransforms` | one message per time step holding both moving transforms: `map` -> `base_link` (rocket position in ENU and attitude) and `map` -> `rocket_enu` (same position, ENU axes: a camera frame that keeps "up" up) |
 //! | `/rocket/location` | `foxglove.LocationFix` | latitude, longitude, altitude, course, ENU velocity |
 //! | `/rocket/state` | `srocket.RocketState` | every `Sample` field in convenient units |
+//! | `/rocket/plot` | `srocket.PlotState` | the plotted fields of `/rocket/state`, at the states that draw them to 0.1 % of their range (`plot_keep.rs`: a Plot panel reads its topic's whole history message by message) |
 //! | `/rocket/scene` | `foxglove.SceneUpdate` | at every state: the scaled rocket, the Sun direction, the trajectory so far (a line strip of at most `max_trajectory_points`) |
 //! | `/rocket/level` | `foxglove.SceneUpdate` | the microgravity level, once at t = 0 |
+//! | `/rocket/marker` | `foxglove.SceneUpdate` | the rocket's label (fixed size on the screen, frame-locked in `rocket_enu`), once at t = 0 |
 //! | `/events` | `foxglove.Log` | one message per located event (and each spent stage's impact) |
+//! | `/events/list` | `srocket.EventList` (JSON) | with each `/events` message: every event so far (`event_list.rs`: a seek restores only the latest message) |
 //!
 //! A staged vehicle's spent stages are in `/rocket/scene` too, from their separation on: each its
 //! own entity (`spent_stage_N`: a grey marker, its label and its track so far), drawn where it is
@@ -37,10 +40,11 @@ use nalgebra::UnitQuaternion;
 use serde_json::Value;
 
 use crate::atomic::AtomicFile;
+use crate::event_list::{EVENT_LIST_SCHEMA_NAME, EventList, EventRow, event_list_schema};
 use crate::finite::{FiniteGuard, NonFinitePolicy, ensure_no_null};
 use crate::foxglove::{self as fx, Rgba};
 use crate::geo::SiteFrame;
-use crate::scene::{level_entity, rocket_entity, sun_entity};
+use crate::scene::{level_entity, marker_entity, rocket_entity, sun_entity};
 use crate::trail::Trail;
 use crate::{FlightRecord, FlightSink, OutputError, TimelineItem, timeline};
 
@@ -196,12 +200,15 @@ struct Channels {
     tf: u16,
     location: u16,
     state: u16,
+    plot: u16,
     scene: u16,
     level: u16,
+    marker: u16,
     trail: u16,
     /// `/rocket/sun`, for flights with a Sun direction.
     sun: Option<u16>,
     events: u16,
+    event_list: u16,
 }
 
 struct Out<'p> {
@@ -235,19 +242,40 @@ impl Out<'_> {
         self.send_bytes(channel, log_time, &data)
     }
 
-    /// Sends an already serialized message.
-    /// An info line on `/events` at mission time `t_s`.
-    fn send_info(
+    /// An event: its line on `/events` (`text` at `level`) and the list of every event so far
+    /// on `/events/list`, at mission time `row.t_s`.
+    fn send_event(
         &mut self,
-        channel: u16,
+        channels: &Channels,
+        list: &mut EventList,
         epoch_ns: u64,
-        t_s: f64,
-        text: &str,
+        (level, text, row): (u8, &str, &EventRow),
         file: &str,
     ) -> Result<(), OutputError> {
-        let t_ns = log_time_ns(epoch_ns, t_s)?;
-        let msg = fx::log(t_ns, fx::LOG_LEVEL_INFO, text, file);
-        self.send(channel, "/events", t_ns, t_s, &msg)
+        let t_ns = log_time_ns(epoch_ns, row.t_s)?;
+        let msg = fx::log(t_ns, level, text, file);
+        self.send(channels.events, "/events", t_ns, row.t_s, &msg)?;
+        let msg = list.push(row, t_ns);
+        self.send_bytes(channels.event_list, t_ns, &msg)
+    }
+
+    /// A spent stage's event, its text as before the event list (`<event> at t = <t> s: ...`).
+    fn send_spent_event(
+        &mut self,
+        channels: &Channels,
+        list: &mut EventList,
+        epoch_ns: u64,
+        row: &EventRow,
+        file: &str,
+    ) -> Result<(), OutputError> {
+        let text = format!("{} at t = {:.2} s: {}", row.event, row.t_s, row.detail);
+        self.send_event(
+            channels,
+            list,
+            epoch_ns,
+            (fx::LOG_LEVEL_INFO, &text, row),
+            file,
+        )
     }
 
     fn send_bytes(&mut self, channel: u16, log_time: u64, data: &[u8]) -> Result<(), OutputError> {
@@ -353,6 +381,8 @@ pub fn write_mcap(
     out.send(channels.level, "/rocket/level", epoch_ns, 0.0, &level_scene)?;
 
     let mut trail = Trail::new(options.max_trajectory_points, items.len());
+    // the states `/rocket/plot` carries (`plot_keep.rs`)
+    let plot_keep = crate::plot_keep::plot_keep(&items, &site);
     // the rocket model is the same at every state of a phase: encoded once per phase
     let rocket_powered = rocket_entity(&mut guard, record, Phase::Powered, options.model_scale)?
         .proto_after_timestamp()?;
@@ -365,6 +395,7 @@ pub fn write_mcap(
     )?;
     let spent_events = crate::spent::spent_events(record.spent_stages);
     let mut next_spent_event = 0;
+    let mut event_list = EventList::default();
     // The Sun arrow on its own topic, once (a layout can toggle it): frame-locked in
     // `rocket_enu`, it follows the rocket, and the one message draws it at every time.
     if let (Some(sun), Some(channel)) = (sun_enu, channels.sun) {
@@ -377,19 +408,28 @@ pub fn write_mcap(
             &fx::scene_update(epoch_ns, vec![e]),
         )?;
     }
+    // The rocket's label, once, frame-locked in `rocket_enu` like the Sun arrow.
+    let marker = marker_entity(&mut guard, &record.outline, options.model_scale)?;
+    out.send(
+        channels.marker,
+        "/rocket/marker",
+        epoch_ns,
+        0.0,
+        &fx::scene_update(epoch_ns, vec![marker]),
+    )?;
     for (k, item) in items.iter().enumerate() {
         let s = item.sample();
         let t_ns = log_time_ns(epoch_ns, s.t_s)?;
         guard.at(s.t_s);
         // the spent stages' events up to now, in time order with the vehicle's
-        while let Some((t, text)) = spent_events.get(next_spent_event)
-            && *t <= s.t_s
+        while let Some(row) = spent_events.get(next_spent_event)
+            && row.t_s <= s.t_s
         {
-            out.send_info(
-                channels.events,
+            out.send_spent_event(
+                &channels,
+                &mut event_list,
                 epoch_ns,
-                *t,
-                text,
+                row,
                 record.mission_file_name,
             )?;
             next_spent_event += 1;
@@ -425,6 +465,10 @@ pub fn write_mcap(
 
             let state = fx::rocket_state(&mut guard, t_ns, s, &site)?;
             out.send_bytes(channels.state, t_ns, &state)?;
+            if plot_keep[k] {
+                let plot = fx::plot_state(&mut guard, t_ns, s, &site)?;
+                out.send_bytes(channels.plot, t_ns, &plot)?;
+            }
 
             // The scene at every state (see `Trail`): after a seek to any t the latest
             // `/rocket/scene` and `/rocket/trail` messages draw the rocket and the trail so far.
@@ -466,23 +510,25 @@ pub fn write_mcap(
             } else {
                 fx::LOG_LEVEL_INFO
             };
-            let msg = fx::log(
-                t_ns,
-                level,
-                &event_message(e.kind, s, mg_alt_m),
+            let row = event_row(e.kind, s, mg_alt_m);
+            let text = format!("T+{:.2} s {}: {}", row.t_s, row.event, row.detail);
+            out.send_event(
+                &channels,
+                &mut event_list,
+                epoch_ns,
+                (level, &text, &row),
                 record.mission_file_name,
-            );
-            out.send(channels.events, "/events", t_ns, s.t_s, &msg)?;
+            )?;
         }
     }
 
-    for (t, text) in &spent_events[next_spent_event..] {
+    for row in &spent_events[next_spent_event..] {
         // a spent stage that comes down after the vehicle's last state
-        out.send_info(
-            channels.events,
+        out.send_spent_event(
+            &channels,
+            &mut event_list,
             epoch_ns,
-            *t,
-            text,
+            row,
             record.mission_file_name,
         )?;
     }
@@ -562,6 +608,12 @@ fn add_channels(out: &mut Out<'_>, with_sun: bool) -> Result<Channels, OutputErr
             "/rocket/location",
         )?,
         state: add(fx::STATE_SCHEMA_NAME, true, &state_schema, "/rocket/state")?,
+        plot: add(
+            fx::PLOT_SCHEMA_NAME,
+            true,
+            &fx::plot_descriptor_set(),
+            "/rocket/plot",
+        )?,
         scene: add(
             "foxglove.SceneUpdate",
             true,
@@ -569,6 +621,7 @@ fn add_channels(out: &mut Out<'_>, with_sun: bool) -> Result<Channels, OutputErr
             "/rocket/scene",
         )?,
         level: add("foxglove.SceneUpdate", false, scene, "/rocket/level")?,
+        marker: add("foxglove.SceneUpdate", false, scene, "/rocket/marker")?,
         trail: add("foxglove.SceneUpdate", false, scene, "/rocket/trail")?,
         sun: if with_sun {
             Some(add("foxglove.SceneUpdate", false, scene, "/rocket/sun")?)
@@ -576,6 +629,12 @@ fn add_channels(out: &mut Out<'_>, with_sun: bool) -> Result<Channels, OutputErr
             None
         },
         events: add("foxglove.Log", false, fx::LOG_SCHEMA.as_bytes(), "/events")?,
+        event_list: add(
+            EVENT_LIST_SCHEMA_NAME,
+            false,
+            event_list_schema().to_string().as_bytes(),
+            "/events/list",
+        )?,
     })
 }
 
@@ -662,16 +721,19 @@ fn write_attachment_and_metadata(
     Ok(())
 }
 
-/// The readable text of an event.
-pub(crate) fn event_message(kind: EventKind, s: &Sample, microgravity_altitude_m: f64) -> String {
-    format!(
-        "T+{:.2} s {}: altitude {:.3} km, speed {:.1} m/s, Q {:.2} kPa",
-        s.t_s,
-        crate::event_label(kind, microgravity_altitude_m),
-        s.altitude_m / 1000.0,
-        s.speed_m_s,
-        s.dynamic_pressure_pa / 1000.0
-    )
+/// An event of the vehicle as a row of the event list: its name and the state at it (the
+/// `/events` line is `T+<t> s <event>: <detail>`).
+pub(crate) fn event_row(kind: EventKind, s: &Sample, microgravity_altitude_m: f64) -> EventRow {
+    EventRow {
+        t_s: s.t_s,
+        event: crate::event_label(kind, microgravity_altitude_m).into_owned(),
+        detail: format!(
+            "altitude {:.3} km, speed {:.1} m/s, Q {:.2} kPa",
+            s.altitude_m / 1000.0,
+            s.speed_m_s,
+            s.dynamic_pressure_pa / 1000.0
+        ),
+    }
 }
 
 #[cfg(test)]

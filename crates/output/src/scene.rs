@@ -9,9 +9,17 @@ use crate::foxglove::{self as fx, Entity, Rgba};
 use crate::geo::SiteFrame;
 use crate::{FlightRecord, OutputError};
 
+/// Thickness of the rocket's axis line in screen pixels (see [`rocket_entity`]).
+pub(crate) const AXIS_LINE_PX: f64 = 4.0;
+
 /// The rocket as a body cylinder and a nose cone along +x of `base_link`, scaled by `scale`,
-/// with the record's outline (the nose at its real length); after burnout only the ogive (the
-/// nose, READING.md item 9) flies on.
+/// with the record's outline (the nose at its real length), centred on the rocket's position;
+/// after burnout only the ogive (the nose, docs/READING.md item 9) flies on, centred there too
+/// (in its place in the whole rocket it would be drawn hundreds of metres ahead of the
+/// trajectory's end, apart from it). Along the model's axis, from its tail to the nose tip,
+/// a line [`AXIS_LINE_PX`] screen pixels thick (a scale-invariant line primitive): from tens of
+/// km the model, 200 times larger, is still one or two pixels wide, the line keeps it visible,
+/// and from close up it disappears inside the model.
 pub(crate) fn rocket_entity(
     g: &mut FiniteGuard,
     record: &FlightRecord<'_>,
@@ -36,14 +44,36 @@ pub(crate) fn rocket_entity(
             Rgba(0.85, 0.85, 0.9, 1.0),
         )?);
     }
+    let nose_color = Rgba(0.9, 0.2, 0.15, 1.0);
+    // the nose's tip: the front of the whole rocket, or of the ogive alone
+    let tip_x = if phase == Phase::Powered {
+        l / 2.0
+    } else {
+        nose / 2.0
+    };
     e.cylinders.push(fx::cylinder(
         g,
-        &Vector3::new(l / 2.0 - nose / 2.0, 0.0, 0.0),
+        &Vector3::new(tip_x - nose / 2.0, 0.0, 0.0),
         &z_to_x,
         &Vector3::new(d, d, nose),
         1.0,
         0.0,
-        Rgba(0.9, 0.2, 0.15, 1.0),
+        nose_color,
+    )?);
+    let tail_x = if phase == Phase::Powered {
+        -l / 2.0
+    } else {
+        -nose / 2.0
+    };
+    e.lines.push(fx::line(
+        g,
+        fx::LINE_STRIP,
+        &[
+            Vector3::new(tail_x, 0.0, 0.0),
+            Vector3::new(tip_x, 0.0, 0.0),
+        ],
+        AXIS_LINE_PX,
+        nose_color,
     )?);
     Ok(e)
 }
@@ -156,6 +186,27 @@ pub(crate) fn sun_entity(
         "Sun",
         14.0,
         yellow,
+    )?);
+    Ok(e)
+}
+
+/// The rocket's label, in `rocket_enu` (frame-locked: one message, on `/rocket/marker`, sent
+/// once, draws it at every time): the text "rocket" at a fixed size on the screen, just above the
+/// ball that holds the scaled model ([`model_radius_m`]), so that the rocket is found at any
+/// zoom.
+pub(crate) fn marker_entity(
+    g: &mut FiniteGuard,
+    outline: &crate::VehicleOutline,
+    model_scale: f64,
+) -> Result<Entity, OutputError> {
+    let mut e = Entity::new("rocket_marker", "rocket_enu", true);
+    let above_m = 1.2 * model_radius_m(outline, model_scale);
+    e.texts.push(fx::text(
+        g,
+        &Vector3::new(0.0, 0.0, above_m),
+        "rocket",
+        15.0,
+        Rgba(1.0, 0.45, 0.35, 1.0),
     )?);
     Ok(e)
 }

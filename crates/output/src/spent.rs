@@ -6,6 +6,7 @@ use dynamics::flight::{EventKind, Flight};
 use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::OutputError;
+use crate::event_list::EventRow;
 use crate::finite::FiniteGuard;
 use crate::foxglove::{self as fx, Entity, Rgba};
 use crate::geo::SiteFrame;
@@ -111,28 +112,26 @@ impl<'a> SpentScene<'a> {
     }
 }
 
-/// The events of the spent stages that `/events` carries (their impacts), as (mission time,
-/// text), in time order.
-pub(crate) fn spent_events(spent: &[SpentTrack<'_>]) -> Vec<(f64, String)> {
-    let mut out: Vec<(f64, String)> = (spent.iter())
+/// The events of the spent stages that `/events` carries (their impacts), in time order.
+pub(crate) fn spent_events(spent: &[SpentTrack<'_>]) -> Vec<EventRow> {
+    let mut out: Vec<EventRow> = (spent.iter())
         .flat_map(|s| {
             (s.flight.events.iter())
                 .filter(|e| e.kind == EventKind::Impact)
                 .map(move |e| {
                     let p = &e.sample;
-                    (
-                        p.t_s,
-                        format!(
-                            "{} impact at t = {:.2} s: {:.4} deg, {:.4} deg",
-                            s.label,
-                            p.t_s,
+                    EventRow {
+                        t_s: p.t_s,
+                        event: format!("{} impact", s.label),
+                        detail: format!(
+                            "{:.4} deg, {:.4} deg",
                             p.latitude_rad.to_degrees(),
                             p.longitude_rad.to_degrees()
                         ),
-                    )
+                    }
                 })
         })
         .collect();
-    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
     out
 }

@@ -1,9 +1,9 @@
 //! The Foxglove layout shipped in `foxglove/srocket-layout.json` refers only to panels it
-//! defines, to topics the MCAP writer produces and to fields of the state message.
+//! defines, to topics the MCAP writer produces and to fields of their messages.
 
 use std::collections::BTreeSet;
 
-use output::foxglove::STATE_FIELDS;
+use output::foxglove::{PLOT_FIELDS, STATE_FIELDS};
 use serde_json::Value;
 
 const TOPICS: &[&str] = &[
@@ -11,11 +11,14 @@ const TOPICS: &[&str] = &[
     "/tf_static",
     "/rocket/location",
     "/rocket/state",
+    "/rocket/plot",
     "/rocket/scene",
+    "/rocket/marker",
     "/rocket/level",
     "/rocket/sun",
     "/rocket/trail",
     "/events",
+    "/events/list",
 ];
 
 /// A plot path `/topic{field==value}.field` as (topic, filter (field, value), field): the
@@ -64,24 +67,31 @@ fn layout_panels_topics_and_fields_exist() {
     let defined: BTreeSet<String> = configs.keys().cloned().collect();
     assert_eq!(ids, defined, "panels in the tree vs panels configured");
     let types: BTreeSet<&str> = ids.iter().map(|id| id.split('!').next().unwrap()).collect();
-    for t in ["3D", "map", "Plot", "RosOut", "RawMessages"] {
+    for t in ["3D", "map", "Plot", "RosOut", "RawMessages", "Table"] {
         assert!(types.contains(t), "no {t} panel");
     }
 
-    let fields: BTreeSet<&str> = STATE_FIELDS.iter().map(|f| f.0).collect();
+    // the plots read the compact `/rocket/plot` (a Plot panel reads its topic's whole history
+    // message by message; README "Foxglove")
+    let fields: BTreeSet<&str> = PLOT_FIELDS.iter().map(|f| f.0).collect();
+    let state_fields: BTreeSet<&str> = STATE_FIELDS.iter().map(|f| f.0).collect();
+    assert!(
+        fields.is_subset(&state_fields),
+        "plot fields not in the state"
+    );
     let mut plotted = vec![];
     for (id, cfg) in configs {
         if id.starts_with("Plot!") {
             for p in cfg["paths"].as_array().unwrap() {
                 let v = p["value"].as_str().unwrap();
                 let (topic, filter, field) = split_path(v);
-                assert_eq!(topic, "/rocket/state", "{id}: {v}");
+                assert_eq!(topic, "/rocket/plot", "{id}: {v}");
                 assert!(
                     fields.contains(field),
-                    "{id}: field {field} not in the state message"
+                    "{id}: field {field} not in the plot message"
                 );
                 if let Some((k, value)) = filter {
-                    assert!(fields.contains(k), "{id}: filter on {k}, not a state field");
+                    assert!(fields.contains(k), "{id}: filter on {k}, not a plot field");
                     assert!(value.parse::<i64>().is_ok(), "{id}: filter value {value}");
                 }
                 plotted.push(match filter {
@@ -114,6 +124,15 @@ fn layout_panels_topics_and_fields_exist() {
         "/rocket/location"
     );
     assert_eq!(configs["RosOut!srocket-events"]["topicToRender"], "/events");
+    // every event so far, also after a seek (the latest /events/list message)
+    assert_eq!(
+        configs["Table!srocket-event-list"]["topicPath"],
+        "/events/list.events"
+    );
+    assert!(
+        three_d["topics"]["/rocket/marker"]["visible"] == true,
+        "the rocket's label is shown"
+    );
     assert_eq!(
         configs["RawMessages!srocket-state"]["topicPath"],
         "/rocket/state"

@@ -152,11 +152,14 @@ fn every_message_validates_and_times_agree() {
         ("/tf_static", "foxglove.FrameTransform"),
         ("/rocket/location", "foxglove.LocationFix"),
         ("/rocket/state", "srocket.RocketState"),
+        ("/rocket/plot", "srocket.PlotState"),
         ("/rocket/scene", "foxglove.SceneUpdate"),
+        ("/rocket/marker", "foxglove.SceneUpdate"),
         ("/rocket/level", "foxglove.SceneUpdate"),
         ("/rocket/sun", "foxglove.SceneUpdate"),
         ("/rocket/trail", "foxglove.SceneUpdate"),
         ("/events", "foxglove.Log"),
+        ("/events/list", "srocket.EventList"),
     ]
     .into_iter()
     .map(|(t, s)| (t.to_string(), s.to_string()))
@@ -172,6 +175,7 @@ fn every_message_validates_and_times_agree() {
             "/tf_static",
             "/rocket/location",
             "/rocket/state",
+            "/rocket/plot",
             "/rocket/scene",
         ]
         .contains(&ch.topic.as_str());
@@ -199,6 +203,10 @@ fn every_message_validates_and_times_agree() {
     assert_eq!(counts["/tf"], n_states);
     assert_eq!(counts["/tf_static"], 1);
     assert_eq!(counts["/events"], flight.events.len());
+    assert_eq!(counts["/events/list"], flight.events.len());
+    assert_eq!(counts["/rocket/marker"], 1);
+    // the plot topic: a few of the states (tests/viewer_topics.rs checks what they draw)
+    assert!(counts["/rocket/plot"] >= 2 && counts["/rocket/plot"] < n_states);
     // the scene with every state, the level once
     assert_eq!(counts["/rocket/scene"], n_states);
     assert_eq!(counts["/rocket/level"], 1);

@@ -131,6 +131,17 @@ fn latest_message_of_each_topic_draws_the_whole_scene_at_any_time() {
             assert!(resolves(f), "t {t}: frame {f} not in the tree {parent:?}");
         }
 
+        // the events: the latest `/events/list` lists every event logged up to t
+        let logged = m["/events"].iter().filter(|(et, _)| *et <= t).count();
+        let listed =
+            latest(&m["/events/list"], t).map_or(0, |(_, l)| l["events"].as_array().unwrap().len());
+        assert_eq!(listed, logged, "t {t}: events listed vs logged up to t");
+        // the rocket's label, sent once
+        assert!(
+            latest(&m["/rocket/marker"], t).is_some(),
+            "t {t}: no marker"
+        );
+
         // the scene: rocket, Sun, the whole trail up to the latest state
         let (scene_t, scene) = latest(&m["/rocket/scene"], t).unwrap();
         let (state_t, _) = latest(states, t).unwrap();
@@ -224,10 +235,10 @@ fn one_state_per_time_step() {
     let sizing = common::sizing();
     let record = common::record(&flight, &sizing);
     let m = messages(&record, &McapOptions::default());
-    // every topic but the event log (two events may share a time) holds at most one message
-    // per log time
-    let topics: Vec<&String> = m.keys().filter(|t| *t != "/events").collect();
-    assert_eq!(topics.len(), 8, "topics {topics:?}");
+    // every topic but the event log and list (two events may share a time) holds at most one
+    // message per log time
+    let topics: Vec<&String> = m.keys().filter(|t| !t.starts_with("/events")).collect();
+    assert_eq!(topics.len(), 10, "topics {topics:?}");
     for topic in topics {
         let times: Vec<u64> = m[topic].iter().map(|(t, _)| *t).collect();
         assert!(

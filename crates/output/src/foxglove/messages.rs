@@ -6,7 +6,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use serde_json::{Value, json};
 
 use super::proto::{self, ProtoWriter};
-use super::{STATE_FIELDS, time_json};
+use super::{FieldKind, STATE_FIELDS, time_json};
 use crate::OutputError;
 use crate::finite::FiniteGuard;
 use crate::geo::{SiteFrame, course_from_north_rad, v_local_enu_m_s};
@@ -101,26 +101,28 @@ pub fn leg_number(s: &Sample) -> i64 {
     if s.gamma_rad >= 0.0 { 0 } else { 1 }
 }
 
-/// The `srocket.RocketState` fields in [`STATE_FIELDS`] order, numbered from 1 (the
-/// descriptor of `state::state_descriptor_set`): each write checks its name against the table.
-struct StateWriter<'g> {
-    w: ProtoWriter<'g>,
-    next: usize,
+/// The fields of an srocket message in the order of its table (`STATE_FIELDS`,
+/// `PLOT_FIELDS`), numbered from 1 (the descriptor of `state::descriptor_set`): each write
+/// checks its name against the table.
+pub(super) struct StateWriter<'g> {
+    pub(super) w: ProtoWriter<'g>,
+    pub(super) next: usize,
+    pub(super) fields: &'static [(&'static str, FieldKind, &'static str)],
 }
 
 impl StateWriter<'_> {
     fn field(&mut self, name: &str) -> u32 {
-        debug_assert_eq!(STATE_FIELDS[self.next].0, name, "field {}", self.next + 1);
+        debug_assert_eq!(self.fields[self.next].0, name, "field {}", self.next + 1);
         self.next += 1;
         self.next as u32
     }
 
-    fn num(&mut self, k: &str, v: f64) -> Result<(), OutputError> {
+    pub(super) fn num(&mut self, k: &str, v: f64) -> Result<(), OutputError> {
         let f = self.field(k);
         self.w.num(f, k, v)
     }
 
-    fn int(&mut self, k: &str, v: i64) {
+    pub(super) fn int(&mut self, k: &str, v: i64) {
         let f = self.field(k);
         self.w.int(f, v);
     }
@@ -130,7 +132,7 @@ impl StateWriter<'_> {
         self.w.string(f, v);
     }
 
-    fn time(&mut self, k: &str, unix_nanos: u64) {
+    pub(super) fn time(&mut self, k: &str, unix_nanos: u64) {
         let f = self.field(k);
         self.w.time(f, unix_nanos);
     }
@@ -159,6 +161,7 @@ pub fn rocket_state(
     let mut w = StateWriter {
         w: ProtoWriter::new(g),
         next: 0,
+        fields: STATE_FIELDS,
     };
     w.time("timestamp", unix_nanos);
     w.num("t_s", s.t_s)?;

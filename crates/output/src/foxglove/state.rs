@@ -189,8 +189,22 @@ fn components_schema(description: &str, names: &[&str]) -> Value {
 
 /// The JSON schema of `srocket.RocketState`, generated from [`STATE_FIELDS`].
 pub fn state_schema() -> Value {
+    json_schema(
+        STATE_SCHEMA_NAME,
+        "State of an srocket flight at one instant, in convenient units",
+        STATE_FIELDS,
+    )
+}
+
+/// The JSON schema of a message of `fields` (an srocket protobuf message decoded to JSON, as
+/// the tests read it back).
+pub(crate) fn json_schema(
+    title: &str,
+    description: &str,
+    fields: &[(&str, FieldKind, &str)],
+) -> Value {
     let mut props = Map::new();
-    for (name, kind, description) in STATE_FIELDS {
+    for (name, kind, description) in fields {
         let p = match kind {
             FieldKind::Number => json!({ "type": "number", "description": description }),
             FieldKind::Integer => json!({ "type": "integer", "description": description }),
@@ -201,10 +215,10 @@ pub fn state_schema() -> Value {
         };
         props.insert((*name).to_string(), p);
     }
-    let required: Vec<&str> = STATE_FIELDS.iter().map(|f| f.0).collect();
+    let required: Vec<&str> = fields.iter().map(|f| f.0).collect();
     json!({
-        "title": STATE_SCHEMA_NAME,
-        "description": "State of an srocket flight at one instant, in convenient units",
+        "title": title,
+        "description": description,
         "type": "object",
         "properties": props,
         "required": required,
@@ -230,9 +244,16 @@ fn proto_type(kind: FieldKind) -> (i64, Option<&'static str>) {
 /// field `i + 1` is `STATE_FIELDS[i]`. The descriptor messages and their field numbers are
 /// protobuf's `google/protobuf/descriptor.proto`.
 pub fn state_descriptor_set() -> Vec<u8> {
+    descriptor_set("RocketState", STATE_FIELDS)
+}
+
+/// The `google.protobuf.FileDescriptorSet` of the message `srocket.<message>` of `fields`
+/// (field `i + 1` is `fields[i]`), in the file `srocket/<message>.proto`, with the vendored
+/// files it may import (see [`state_descriptor_set`]).
+pub(crate) fn descriptor_set(message_name: &str, fields: &[(&str, FieldKind, &str)]) -> Vec<u8> {
     let mut message = Vec::with_capacity(2048);
-    proto::push_bytes(&mut message, 1, b"RocketState");
-    for (i, (name, kind, _)) in STATE_FIELDS.iter().enumerate() {
+    proto::push_bytes(&mut message, 1, message_name.as_bytes());
+    for (i, (name, kind, _)) in fields.iter().enumerate() {
         let (ty, type_name) = proto_type(*kind);
         proto::push_nested(&mut message, 2, |f| {
             proto::push_bytes(f, 1, name.as_bytes());
@@ -245,7 +266,11 @@ pub fn state_descriptor_set() -> Vec<u8> {
         });
     }
     let mut file = Vec::with_capacity(message.len() + 256);
-    proto::push_bytes(&mut file, 1, b"srocket/RocketState.proto");
+    proto::push_bytes(
+        &mut file,
+        1,
+        format!("srocket/{message_name}.proto").as_bytes(),
+    );
     proto::push_bytes(&mut file, 2, b"srocket");
     for dep in [
         "google/protobuf/timestamp.proto",

@@ -2,10 +2,12 @@
 //! per state beside the full `/rocket/state`.
 //!
 //! Why a topic of its own (README "Foxglove", measured in Lichtblick 1.28.1): a Plot panel
-//! reads its topic's whole history through the player's message-range iterator, one iteration
-//! per panel and topic, decoding every message whole; five panels on the 48-field
-//! `/rocket/state` took minutes to cover a 716 s flight. The same plots on this message of nine
-//! fields cover it within seconds. The values are the ones of `/rocket/state`, bit for bit.
+//! reads its topic's whole history message by message, in round trips to the file reader's
+//! worker of 17 ms of log time each, two messages at 10 Hz; five panels on the 7169 states of a
+//! 716 s flight had drawn a tenth to a third of it after 60 s. This topic carries only the
+//! states that draw the plotted values (`plot_keep.rs`: 211 of 7169), and the same panels draw
+//! the whole flight about 10 s after the file opens. The values are the ones of
+//! `/rocket/state`, bit for bit.
 
 use dynamics::flight::Sample;
 

@@ -35,6 +35,35 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> OutputError {
     }
 }
 
+/// A drawn line's tolerance, per coordinate, as a fraction of its axis range: a fifth of a
+/// pixel on plot areas of about 330 pixels.
+const DRAW_TOLERANCE_FRACTION: f64 = 6e-4;
+
+/// The points of a line (`pts`, in order of their sample times) that draw it: every point left
+/// out lies within [`DRAW_TOLERANCE_FRACTION`] of its axis range (`spans`, x then y) of the
+/// straight line between the kept points around it, in both coordinates (the swinging door of
+/// `/rocket/plot`, `plot_keep.rs`, with the point's index as its parameter). A history at 10 Hz
+/// then draws a few dozen to a few hundred points a series instead of seven thousand, and looks
+/// the same. Points that repeat the x of a neighbour (a jump at one time: the mass at a
+/// separation) are kept.
+fn drawn_points(pts: Vec<(f64, f64)>, spans: [f64; 2]) -> Vec<(f64, f64)> {
+    let n = pts.len();
+    if n < 3 || spans.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+        return pts;
+    }
+    let param: Vec<f64> = (0..n).map(|j| j as f64).collect();
+    let v: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x, y]).collect();
+    let forced: Vec<bool> = (0..n)
+        .map(|j| (j > 0 && pts[j].0 == pts[j - 1].0) || (j + 1 < n && pts[j + 1].0 == pts[j].0))
+        .collect();
+    let tol = spans.map(|s| DRAW_TOLERANCE_FRACTION * s);
+    let kept = crate::plot_keep::swinging_door(&param, &v, |_| tol, &forced, f64::INFINITY);
+    pts.into_iter()
+        .zip(kept)
+        .filter_map(|(p, k)| k.then_some(p))
+        .collect()
+}
+
 /// Data range of finite values, padded by 5 %; a flat or empty series gets a unit range.
 fn padded_range(values: impl Iterator<Item = f64>) -> Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);

@@ -100,8 +100,9 @@ pub(crate) fn plot_keep(items: &[TimelineItem<'_>], site: &SiteFrame) -> Vec<boo
 /// The swinging door over the points (`t[j]`, `v[j]`), `t` strictly increasing: point j may be
 /// left out when the chord between the kept points around it passes within `tol(j)` of it in
 /// every series; the first, the last and the `forced` points are kept, and no two kept points
-/// are more than `max_gap` apart (unless they are neighbours).
-fn swinging_door<const N: usize>(
+/// are more than `max_gap` apart (unless they are neighbours). Shared with the SVG histories
+/// (`plot::flight`).
+pub(crate) fn swinging_door<const N: usize>(
     t: &[f64],
     v: &[[f64; N]],
     tol: impl Fn(usize) -> [f64; N],

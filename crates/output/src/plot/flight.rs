@@ -7,7 +7,7 @@ use dynamics::flight::{EventKind, Sample};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::{C1, C2, C3, FONT, padded_range, plot_err, tick_decimals};
+use super::{C1, C2, C3, FONT, drawn_points, padded_range, plot_err, tick_decimals};
 use crate::atomic::write_bytes;
 use crate::{FlightRecord, OutputError, timeline};
 
@@ -318,6 +318,10 @@ fn draw_panel(
             .map(|s| (s.t_s, f(s)))
             .filter(|(t, v)| t.is_finite() && v.is_finite())
             .collect();
+        let pts = drawn_points(
+            pts,
+            [t_range.end - t_range.start, y_range.end - y_range.start],
+        );
         let color = *color;
         chart
             .draw_series(LineSeries::new(pts, color.stroke_width(2)))

@@ -6,7 +6,7 @@ use std::path::Path;
 use dynamics::flight::{EventKind, Sample};
 use plotters::prelude::*;
 
-use super::{C1, C2, FONT, padded_range, plot_err, tick_decimals};
+use super::{C1, C2, FONT, drawn_points, padded_range, plot_err, tick_decimals};
 use crate::atomic::write_bytes;
 use crate::{FlightRecord, OutputError, timeline};
 
@@ -119,7 +119,10 @@ pub fn plot_ground_track(
             .map_err(e)?;
         chart
             .draw_series(LineSeries::new(
-                points.iter().map(|g| (g.range_km, g.altitude_km)),
+                drawn_points(
+                    points.iter().map(|g| (g.range_km, g.altitude_km)).collect(),
+                    [x.end - x.start, y.end - y.start],
+                ),
                 C1.stroke_width(2),
             ))
             .map_err(e)?;
@@ -161,7 +164,10 @@ pub fn plot_ground_track(
             .draw()
             .map_err(e)?;
         map.draw_series(LineSeries::new(
-            points.iter().map(|g| (g.east_km, g.north_km)),
+            drawn_points(
+                points.iter().map(|g| (g.east_km, g.north_km)).collect(),
+                [2.0 * half, 2.0 * half],
+            ),
             C1.stroke_width(2),
         ))
         .map_err(e)?;

@@ -36,7 +36,8 @@ fn plot_err(path: &Path, e: impl std::fmt::Display) -> OutputError {
 }
 
 /// A drawn line's tolerance, per coordinate, as a fraction of its axis range: a fifth of a
-/// pixel on plot areas of about 330 pixels.
+/// pixel on the histories' panels (plot areas of about 420 x 330 pixels), two fifths on the
+/// ground track's (about 700 x 575); plotters rounds every point to a whole pixel anyway.
 const DRAW_TOLERANCE_FRACTION: f64 = 6e-4;
 
 /// The points of a line (`pts`, in order of their sample times) that draw it: every point left

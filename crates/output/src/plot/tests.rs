@@ -34,7 +34,7 @@ fn cell_edges_bracket_nodes() {
 /// range) of the chord between its kept neighbours, both points of a jump (two samples at one
 /// time) are kept, and a smooth 10 Hz series keeps a few dozen of its points.
 #[test]
-fn histories_draw_few_points_within_a_fifth_of_a_pixel() {
+fn lines_draw_few_points_within_their_tolerance() {
     // a coast's altitude, km, at 10 Hz, with a jump at t = 30 s (a repeated time)
     let mut pts: Vec<(f64, f64)> = (0..7000)
         .map(|k| {

@@ -13,7 +13,6 @@ use std::collections::{BTreeMap, HashMap};
 use nalgebra::Vector3;
 use output::{McapOptions, write_mcap};
 use serde_json::Value;
-use testkit::mcap_check::check_mcap_bytes;
 
 /// Every message of a written file, per topic, in time order (validated by the checker).
 fn messages(
@@ -24,20 +23,7 @@ fn messages(
     let path = dir.path().join("seek.mcap");
     write_mcap(&path, record, options).unwrap();
     let bytes = std::fs::read(&path).unwrap();
-    let mut by_topic: BTreeMap<String, Vec<(u64, Value)>> = BTreeMap::new();
-    check_mcap_bytes(
-        "seek.mcap",
-        &bytes,
-        common::MISSION_TEXT,
-        common::MISSION_FILE_NAME,
-        &mut |topic, t, msg| {
-            by_topic
-                .entry(topic.to_string())
-                .or_default()
-                .push((t, msg.clone()))
-        },
-    );
-    by_topic
+    common::messages_by_topic("seek.mcap", &bytes)
 }
 
 /// The latest message of `list` at or before `t`.

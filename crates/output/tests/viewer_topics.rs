@@ -9,7 +9,6 @@ use std::collections::BTreeMap;
 
 use output::{FlightSink, McapSink};
 use serde_json::Value;
-use testkit::mcap_check::check_mcap_bytes;
 
 /// Every decoded message of a written synthetic flight, per topic, as (log time, message).
 fn messages() -> (
@@ -23,19 +22,7 @@ fn messages() -> (
     let mut sink = McapSink::in_dir(dir.path());
     sink.write(&record).unwrap();
     let bytes = std::fs::read(&sink.written()[0].path).unwrap();
-    let mut by_topic: BTreeMap<String, Vec<(u64, Value)>> = BTreeMap::new();
-    check_mcap_bytes(
-        "synthetic.mcap",
-        &bytes,
-        common::MISSION_TEXT,
-        common::MISSION_FILE_NAME,
-        &mut |topic, t, msg| {
-            by_topic
-                .entry(topic.to_string())
-                .or_default()
-                .push((t, msg.clone()));
-        },
-    );
+    let by_topic = common::messages_by_topic("synthetic.mcap", &bytes);
     (by_topic, flight)
 }
 

@@ -245,3 +245,27 @@ pub fn record<'a>(flight: &'a Flight, sizing: &'a [(String, String)]) -> FlightR
         spent_stages: &[],
     }
 }
+
+/// Every message of an MCAP file's `bytes`, per topic in log-time order as (log time, decoded
+/// message), read back and checked whole by `testkit::mcap_check::check_mcap_bytes` (`name`
+/// names the file in its messages).
+pub fn messages_by_topic(
+    name: &str,
+    bytes: &[u8],
+) -> std::collections::BTreeMap<String, Vec<(u64, serde_json::Value)>> {
+    let mut by_topic: std::collections::BTreeMap<String, Vec<(u64, serde_json::Value)>> =
+        Default::default();
+    testkit::mcap_check::check_mcap_bytes(
+        name,
+        bytes,
+        MISSION_TEXT,
+        MISSION_FILE_NAME,
+        &mut |topic, t, msg| {
+            by_topic
+                .entry(topic.to_string())
+                .or_default()
+                .push((t, msg.clone()));
+        },
+    );
+    by_topic
+}

@@ -122,6 +122,13 @@ impl SiteFrame {
     pub fn central_angle_rad(&self, r_ecef_m: &Vector3<f64>) -> f64 {
         self.origin_ecef_m.angle(r_ecef_m)
     }
+
+    /// Great-circle distance from the site to the point below `r_ecef_m` on the sphere of the
+    /// site's radius, km (the `downrange_km` of `/rocket/state`, `/rocket/plot` and their
+    /// plots).
+    pub fn downrange_km(&self, r_ecef_m: &Vector3<f64>) -> f64 {
+        self.central_angle_rad(r_ecef_m) * self.radius_m / 1000.0
+    }
 }
 
 /// Earth-relative velocity in the local ENU axes at the sample's own position, m/s.

@@ -38,7 +38,7 @@ fn values(item: &TimelineItem<'_>, site: &SiteFrame) -> [f64; SERIES] {
         s.dynamic_pressure_pa / 1000.0,
         s.q_alpha_total_pa_deg / 1000.0,
         s.mach,
-        site.central_angle_rad(&s.r_ecef_m) * site.radius_m / 1000.0,
+        site.downrange_km(&s.r_ecef_m),
     ]
 }
 

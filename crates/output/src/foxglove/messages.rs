@@ -172,10 +172,7 @@ pub fn rocket_state(
     w.num("altitude_km", s.altitude_m / 1000.0)?;
     w.num("latitude_deg", deg(s.latitude_rad))?;
     w.num("longitude_deg", deg(s.longitude_rad))?;
-    w.num(
-        "downrange_km",
-        site.central_angle_rad(&s.r_ecef_m) * site.radius_m / 1000.0,
-    )?;
+    w.num("downrange_km", site.downrange_km(&s.r_ecef_m))?;
     w.vec3("position_map_m", &site.r_enu_m(&s.r_ecef_m))?;
     w.num("speed_m_s", s.speed_m_s)?;
     w.vec3("velocity_enu_m_s", &v_local_enu_m_s(s))?;

@@ -80,10 +80,7 @@ pub fn plot_state(
     w.num("t_s", s.t_s)?;
     w.int("leg", leg_number(s));
     w.num("altitude_km", s.altitude_m / 1000.0)?;
-    w.num(
-        "downrange_km",
-        site.central_angle_rad(&s.r_ecef_m) * site.radius_m / 1000.0,
-    )?;
+    w.num("downrange_km", site.downrange_km(&s.r_ecef_m))?;
     w.num("speed_m_s", s.speed_m_s)?;
     w.num("mach", s.mach)?;
     w.num("dynamic_pressure_kpa", s.dynamic_pressure_pa / 1000.0)?;
